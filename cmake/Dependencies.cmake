@@ -1,0 +1,46 @@
+# Every dependency comes from Debian's archive; a missing one stops the
+# configuration with the name of the package that provides it.
+# scripts/setup.sh installs them all.
+
+macro(semcollapse_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "semcollapse: ${what} not found. Install it with: apt-get install ${package}")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.4 CONFIG QUIET)
+semcollapse_require(Eigen3_FOUND "Eigen 3.4" libeigen3-dev)
+
+find_package(OpenMesh 9.0 CONFIG QUIET)
+semcollapse_require(OpenMesh_FOUND "OpenMesh 9" libopenmesh-dev)
+
+find_package(nanoflann 1.4 CONFIG QUIET)
+semcollapse_require(nanoflann_FOUND "nanoflann 1.4" libnanoflann-dev)
+
+find_path(LIBSVM_INCLUDE_DIR svm.h PATH_SUFFIXES libsvm)
+find_library(LIBSVM_LIBRARY svm)
+if(LIBSVM_INCLUDE_DIR AND LIBSVM_LIBRARY)
+  set(LIBSVM_FOUND TRUE)
+  add_library(libsvm::libsvm UNKNOWN IMPORTED)
+  set_target_properties(libsvm::libsvm PROPERTIES
+    IMPORTED_LOCATION "${LIBSVM_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${LIBSVM_INCLUDE_DIR}")
+endif()
+semcollapse_require(LIBSVM_FOUND "libsvm 3.24" libsvm-dev)
+
+find_package(OpenMP QUIET COMPONENTS CXX)
+semcollapse_require(OpenMP_CXX_FOUND "OpenMP (libgomp)" g++)
+
+if(SEMCOLLAPSE_TESTS)
+  find_package(GTest 1.12 CONFIG QUIET)
+  semcollapse_require(GTest_FOUND "GoogleTest 1.12" libgtest-dev)
+endif()
+
+if(SEMCOLLAPSE_PYTHON)
+  # Debian's interpreter (/usr/bin/python3) is the one Blender and numpy share:
+  # pass -DPython3_EXECUTABLE=/usr/bin/python3 where another python3 comes first on PATH.
+  find_package(Python3 3.11 QUIET COMPONENTS Interpreter Development.Module)
+  semcollapse_require(Python3_FOUND "Python 3.11 headers" python3-dev)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  semcollapse_require(pybind11_FOUND "pybind11 2.10" pybind11-dev)
+endif()

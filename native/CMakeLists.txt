@@ -1,0 +1,24 @@
+# The core library: one source file per unit (see include/semcollapse/).
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(semcollapse_core STATIC ${CORE_SOURCES})
+target_include_directories(semcollapse_core PUBLIC include)
+target_link_libraries(semcollapse_core PUBLIC Eigen3::Eigen OpenMeshCore nanoflann::nanoflann
+                                              libsvm::libsvm OpenMP::OpenMP_CXX)
+target_compile_definitions(semcollapse_core PUBLIC _USE_MATH_DEFINES)
+target_compile_options(semcollapse_core PRIVATE -Wall -Wextra)
+
+add_executable(semcollapse cli/main.cpp)
+target_link_libraries(semcollapse PRIVATE semcollapse_core)
+set_target_properties(semcollapse PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+if(SEMCOLLAPSE_TESTS)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(semcollapse_tests ${TEST_SOURCES})
+  target_link_libraries(semcollapse_tests PRIVATE semcollapse_core GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(semcollapse_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(SEMCOLLAPSE_PYTHON)
+  add_subdirectory(python)
+endif()

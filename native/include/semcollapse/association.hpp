@@ -1,0 +1,32 @@
+// Exact nearest-face association of points to a triangle mesh.
+#pragma once
+
+#include <vector>
+
+#include "mesh.hpp"
+
+namespace semcollapse {
+
+/// Bounding-volume hierarchy over triangles answering exact closest-triangle
+/// queries (true point-to-triangle distance).
+class TriangleIndex {
+ public:
+  TriangleIndex(const std::vector<Vec3>& vertices, const std::vector<Face>& faces);
+  struct Hit {
+    int face = -1;
+    double sq_distance = 0;
+    Vec3 closest = Vec3::Zero();
+  };
+  Hit nearest(const Vec3& p) const;
+
+ private:
+  struct Node;
+  std::vector<Node> nodes_;
+  std::vector<Vec3> a_, b_, c_;  // triangle corners in node order
+  std::vector<int> face_of_;     // original face index of each stored triangle
+};
+
+/// Nearest face of every point (parallel).
+std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points);
+
+}  // namespace semcollapse

@@ -1,0 +1,68 @@
+// The mesh model: a plain indexed form for exchange (I/O, bindings, metrics)
+// and the OpenMesh half-edge form the algorithm edits, both in double precision.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+namespace semcollapse {
+
+using Vec3 = Eigen::Vector3d;
+using Face = std::array<int, 3>;
+
+/// Indexed triangle mesh with optional per-face semantics.
+struct Mesh {
+  std::vector<Vec3> vertices;
+  std::vector<Face> faces;
+  std::vector<int> face_labels;     ///< empty, or one per face
+  std::vector<int> face_instances;  ///< empty, or one per face
+  bool double_precision = false;    ///< the source file stored doubles: write doubles back
+};
+
+/// Labeled point cloud. `instances` is empty when the source has none.
+struct PointCloud {
+  std::vector<Vec3> points;
+  std::vector<int> labels;
+  std::vector<int> instances;
+  std::string label_property;     ///< the property the labels were read from
+  std::string instance_property;  ///< empty when there are no instances
+};
+
+struct MeshTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Status);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+  FaceAttributes(OpenMesh::Attributes::Status);
+  HalfedgeAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::PrevHalfedge);
+};
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+inline Vec3 to_eigen(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+inline OpenMesh::Vec3d to_openmesh(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+/// Builds the half-edge mesh. Unreferenced vertices are dropped; a face that
+/// would make the mesh non-manifold or that repeats a vertex throws InputError.
+TriMesh to_trimesh(const Mesh& mesh);
+
+/// Compact indexed copy of the live (not deleted) elements.
+/// `face_map`, when given, receives for each output face its TriMesh face index.
+Mesh to_mesh(const TriMesh& mesh, std::vector<int>* face_map = nullptr);
+
+/// Throws InputError when the mesh is empty, has NaN/inf coordinates or
+/// face indices out of range.
+void validate(const Mesh& mesh);
+/// Throws InputError when the cloud is empty, has NaN/inf coordinates or
+/// a label (or instance) array of the wrong length.
+void validate(const PointCloud& cloud);
+
+/// Centre of the bounding box: the local origin all computation is done around,
+/// so that national-grid coordinates (x ~ 6.5e5, y ~ 6.9e6) keep their precision.
+Vec3 bounding_box_centre(const std::vector<Vec3>& points);
+void translate(std::vector<Vec3>& points, const Vec3& offset);
+
+}  // namespace semcollapse

@@ -1,0 +1,35 @@
+// The whole method, input to structured mesh: association, face division,
+// edge collapse, final labeling.
+#pragma once
+
+#include <string>
+
+#include "mesh.hpp"
+#include "params.hpp"
+#include "progress.hpp"
+
+namespace semcollapse {
+
+struct RunStats {
+  std::size_t input_faces = 0;
+  std::size_t faces_after_division = 0;
+  std::size_t collapses = 0;
+  std::size_t rejected_collapses = 0;  ///< illegal placements skipped
+  std::size_t svm_fits = 0;
+  std::size_t direct_searches = 0;
+  double seconds_association = 0, seconds_division = 0, seconds_collapse = 0, seconds_labeling = 0;
+  std::string stop_reason;  ///< "target edges", "target ratio", "max cost", "no legal collapse"
+};
+
+struct Result {
+  Mesh mesh;  ///< with face_labels (and face_instances when the cloud has instances)
+  RunStats stats;
+};
+
+/// Simplifies `mesh` guided by `cloud`. Inputs are validated (InputError) and
+/// left untouched; coordinates are processed around a local origin and returned
+/// in the input frame. Throws Cancelled when `progress` is cancelled.
+Result simplify(const Mesh& mesh, const PointCloud& cloud, const Params& params,
+                Progress* progress = nullptr);
+
+}  // namespace semcollapse
