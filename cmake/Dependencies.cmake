@@ -11,8 +11,14 @@ endmacro()
 find_package(Eigen3 3.4 CONFIG QUIET)
 semcollapse_require(Eigen3_FOUND "Eigen 3.4" libeigen3-dev)
 
-find_package(OpenMesh 9.0 CONFIG QUIET)
+# OpenMesh's package config carries no version: read it from its header.
+find_package(OpenMesh CONFIG QUIET)
 semcollapse_require(OpenMesh_FOUND "OpenMesh 9" libopenmesh-dev)
+find_file(OPENMESH_CONFIG_H OpenMesh/Core/System/config.h)
+file(STRINGS "${OPENMESH_CONFIG_H}" _om_version REGEX "^#define OM_VERSION 0x[0-9]+")
+if(NOT _om_version MATCHES "0x9[0-9]+")
+  message(FATAL_ERROR "semcollapse: OpenMesh 9 required, found '${_om_version}'. Install libopenmesh-dev from Debian 12")
+endif()
 
 find_package(nanoflann 1.4 CONFIG QUIET)
 semcollapse_require(nanoflann_FOUND "nanoflann 1.4" libnanoflann-dev)

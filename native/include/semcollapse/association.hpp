@@ -8,15 +8,17 @@
 namespace semcollapse {
 
 /// Bounding-volume hierarchy over triangles answering exact closest-triangle
-/// queries (true point-to-triangle distance).
+/// queries (true point-to-triangle distance). Degenerate triangles are allowed.
+/// Throws InputError for a face index out of range.
 class TriangleIndex {
  public:
   TriangleIndex(const std::vector<Vec3>& vertices, const std::vector<Face>& faces);
   struct Hit {
-    int face = -1;
+    int face = -1;  ///< -1 only when the index holds no triangle
     double sq_distance = 0;
     Vec3 closest = Vec3::Zero();
   };
+  /// The closest face; among equally close faces the smallest index.
   Hit nearest(const Vec3& p) const;
 
  private:

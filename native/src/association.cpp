@@ -1,0 +1,134 @@
+#include "semcollapse/association.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <string>
+
+#include "semcollapse/errors.hpp"
+#include "semcollapse/geometry.hpp"
+
+namespace semcollapse {
+
+namespace {
+
+constexpr int kLeafSize = 4;
+
+struct Box {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void extend(const Vec3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  /// Lower bound of the squared distance from p to anything inside the box.
+  double sq_distance(const Vec3& p) const {
+    return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+  }
+};
+
+}  // namespace
+
+// Nodes are stored depth first: an inner node's first child follows it, `second` is
+// the index of the other one; a leaf (second < 0) holds triangles [begin, end).
+struct TriangleIndex::Node {
+  Box box;
+  int begin, end;
+  int second;
+};
+
+TriangleIndex::TriangleIndex(const std::vector<Vec3>& vertices, const std::vector<Face>& faces) {
+  const int n = static_cast<int>(faces.size());
+  for (const Face& f : faces)
+    for (int v : f)
+      if (v < 0 || v >= static_cast<int>(vertices.size()))
+        throw InputError("face refers to vertex " + std::to_string(v) + " of " +
+                         std::to_string(vertices.size()));
+  if (n == 0) return;
+
+  std::vector<Vec3> centroid(n);
+  for (int f = 0; f < n; ++f)
+    centroid[f] = (vertices[faces[f][0]] + vertices[faces[f][1]] + vertices[faces[f][2]]) / 3;
+  face_of_.resize(n);
+  std::iota(face_of_.begin(), face_of_.end(), 0);
+  nodes_.reserve(2 * (n / kLeafSize + 1));
+
+  // Median split of the centroids along the longest axis of their bounds.
+  auto build = [&](auto&& self, int begin, int end) -> void {
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.push_back({Box(), begin, end, -1});
+    Box box, centres;
+    for (int i = begin; i < end; ++i) {
+      for (int v : faces[face_of_[i]]) box.extend(vertices[v]);
+      centres.extend(centroid[face_of_[i]]);
+    }
+    nodes_[index].box = box;
+    if (end - begin <= kLeafSize) return;
+    int axis;
+    (centres.hi - centres.lo).maxCoeff(&axis);
+    const int mid = begin + (end - begin) / 2;
+    std::nth_element(face_of_.begin() + begin, face_of_.begin() + mid, face_of_.begin() + end,
+                     [&](int f, int g) { return centroid[f][axis] < centroid[g][axis]; });
+    self(self, begin, mid);
+    nodes_[index].second = static_cast<int>(nodes_.size());
+    self(self, mid, end);
+  };
+  build(build, 0, n);
+
+  a_.resize(n);
+  b_.resize(n);
+  c_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Face& f = faces[face_of_[i]];
+    a_[i] = vertices[f[0]];
+    b_[i] = vertices[f[1]];
+    c_[i] = vertices[f[2]];
+  }
+}
+
+TriangleIndex::Hit TriangleIndex::nearest(const Vec3& p) const {
+  Hit best;
+  best.sq_distance = std::numeric_limits<double>::infinity();
+  if (nodes_.empty()) return best;
+
+  // Depth-first descent, nearer child first. A box is skipped only when strictly
+  // farther than the best hit, so that equally close faces are all seen and the
+  // smallest index wins whatever the tree layout.
+  struct Entry {
+    int node;
+    double bound;
+  };
+  Entry stack[64];
+  int top = 0;
+  stack[top++] = {0, nodes_[0].box.sq_distance(p)};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    if (entry.bound > best.sq_distance) continue;
+    const Node& node = nodes_[entry.node];
+    if (node.second < 0) {
+      for (int i = node.begin; i < node.end; ++i) {
+        const Vec3 q = closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
+        const double d = (q - p).squaredNorm();
+        if (d < best.sq_distance || (d == best.sq_distance && face_of_[i] < best.face))
+          best = {face_of_[i], d, q};
+      }
+      continue;
+    }
+    Entry first{entry.node + 1, nodes_[entry.node + 1].box.sq_distance(p)};
+    Entry second{node.second, nodes_[node.second].box.sq_distance(p)};
+    if (second.bound < first.bound) std::swap(first, second);
+    stack[top++] = second;
+    stack[top++] = first;
+  }
+  return best;
+}
+
+std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points) {
+  std::vector<int> face(points.size());
+  const auto n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < n; ++i) face[i] = index.nearest(points[i]).face;
+  return face;
+}
+
+}  // namespace semcollapse

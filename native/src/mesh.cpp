@@ -1,0 +1,100 @@
+#include "semcollapse/mesh.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "semcollapse/errors.hpp"
+
+namespace semcollapse {
+
+namespace {
+
+bool finite(const Vec3& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
+
+void check_finite(const std::vector<Vec3>& points, const char* what) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!finite(points[i]))
+      throw InputError(std::string(what) + " " + std::to_string(i) + " has a NaN or infinite coordinate");
+}
+
+}  // namespace
+
+TriMesh to_trimesh(const Mesh& mesh) {
+  validate(mesh);
+  TriMesh tri;
+  std::vector<TriMesh::VertexHandle> handle(mesh.vertices.size());
+  for (const Face& f : mesh.faces)
+    for (int v : f)
+      if (!handle[v].is_valid()) handle[v] = tri.add_vertex(to_openmesh(mesh.vertices[v]));
+  for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
+    const Face& f = mesh.faces[i];
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+      throw InputError("face " + std::to_string(i) + " repeats a vertex");
+    if (!tri.add_face(handle[f[0]], handle[f[1]], handle[f[2]]).is_valid())
+      throw InputError("the mesh is not manifold at face " + std::to_string(i) +
+                       " (an edge with more than two faces, or faces with opposite orientations)");
+  }
+  return tri;
+}
+
+Mesh to_mesh(const TriMesh& tri, std::vector<int>* face_map) {
+  Mesh mesh;
+  std::vector<int> index(tri.n_vertices(), -1);
+  for (auto v : tri.vertices()) {
+    if (tri.status(v).deleted()) continue;
+    index[v.idx()] = static_cast<int>(mesh.vertices.size());
+    mesh.vertices.push_back(to_eigen(tri.point(v)));
+  }
+  if (face_map) face_map->clear();
+  for (auto f : tri.faces()) {
+    if (tri.status(f).deleted()) continue;
+    Face face;
+    int k = 0;
+    for (auto v : tri.fv_range(f)) face[k++] = index[v.idx()];
+    mesh.faces.push_back(face);
+    if (face_map) face_map->push_back(f.idx());
+  }
+  return mesh;
+}
+
+void validate(const Mesh& mesh) {
+  if (mesh.vertices.empty() || mesh.faces.empty()) throw InputError("the mesh is empty (no faces)");
+  check_finite(mesh.vertices, "mesh vertex");
+  const int n = static_cast<int>(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.faces.size(); ++i)
+    for (int v : mesh.faces[i])
+      if (v < 0 || v >= n)
+        throw InputError("face " + std::to_string(i) + " refers to vertex " + std::to_string(v) + " of " +
+                         std::to_string(n));
+  for (const auto* values : {&mesh.face_labels, &mesh.face_instances})
+    if (!values->empty() && values->size() != mesh.faces.size())
+      throw InputError("the mesh has " + std::to_string(values->size()) + " face values for " +
+                       std::to_string(mesh.faces.size()) + " faces");
+}
+
+void validate(const PointCloud& cloud) {
+  if (cloud.points.empty()) throw InputError("the point cloud is empty");
+  check_finite(cloud.points, "point");
+  if (cloud.labels.size() != cloud.points.size())
+    throw InputError("the point cloud has " + std::to_string(cloud.labels.size()) + " labels for " +
+                     std::to_string(cloud.points.size()) + " points");
+  if (!cloud.instances.empty() && cloud.instances.size() != cloud.points.size())
+    throw InputError("the point cloud has " + std::to_string(cloud.instances.size()) + " instance ids for " +
+                     std::to_string(cloud.points.size()) + " points");
+}
+
+Vec3 bounding_box_centre(const std::vector<Vec3>& points) {
+  if (points.empty()) return Vec3::Zero();
+  Vec3 lo = points.front(), hi = points.front();
+  for (const Vec3& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return 0.5 * (lo + hi);
+}
+
+void translate(std::vector<Vec3>& points, const Vec3& offset) {
+  for (Vec3& p : points) p += offset;
+}
+
+}  // namespace semcollapse

@@ -1,0 +1,73 @@
+#include "semcollapse/params.hpp"
+
+#include <cmath>
+
+#include "semcollapse/errors.hpp"
+
+namespace semcollapse {
+
+namespace {
+
+const char* const kPresets[] = {"complete",
+                                "without_point_cloud",
+                                "without_segmentation_placement",
+                                "without_direct_search",
+                                "without_initial_division",
+                                "without_edge_points",
+                                nullptr};
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw InputError("invalid parameter: " + what);
+}
+
+}  // namespace
+
+void Params::validate() const {
+  for (auto [name, value] : {std::pair{"lambda1", lambda1}, {"lambda2", lambda2}, {"lambda3", lambda3},
+                             {"lambda4", lambda4}, {"lambda5", lambda5}, {"lambda6", lambda6},
+                             {"lambda7", lambda7}, {"alpha", alpha}, {"beta", beta}, {"gamma", gamma},
+                             {"delta", delta}})
+    require(std::isfinite(value) && value >= 0, std::string(name) + " must be a finite number >= 0");
+  require(svm_c > 0 && std::isfinite(svm_c), "svm_c must be > 0");
+  require(svm_max_error >= 0 && svm_max_error <= 1, "svm_max_error must be in [0, 1]");
+  require(edge_point_neighbours >= 1, "edge_point_neighbours must be >= 1");
+  require(max_fold_angle > 0 && max_fold_angle <= 180, "max_fold_angle must be in (0, 180] degrees");
+  require(division_angle >= 0 && division_angle < 90, "division_angle must be in [0, 90) degrees");
+  require(max_division_rounds >= 0, "max_division_rounds must be >= 0");
+  require(point_fraction > 0 && point_fraction <= 1, "point_fraction must be in (0, 1]");
+  require(min_occupancy >= 0 && min_occupancy <= 1, "min_occupancy must be in [0, 1]");
+  require(target_ratio >= 0 && target_ratio <= 1, "target_ratio must be in (0, 1] (0: not used)");
+  require(!std::isnan(max_cost), "max_cost must not be NaN");
+  require(threads >= 0, "threads must be >= 0 (0: all cores)");
+  require(target_edges > 0 || target_ratio > 0 || std::isfinite(max_cost),
+          "no stopping criterion: give target_edges, target_ratio or max_cost");
+}
+
+Params preset(const std::string& name) {
+  Params p;
+  if (name == "complete") return p;
+  if (name == "without_point_cloud") {  // Table 1: lambda6 = lambda7 = alpha = beta = gamma = 0, delta = 1
+    p.use_point_cloud = false;
+    p.segmentation_placement = false;
+    p.lambda6 = p.lambda7 = 0;
+    p.alpha = p.beta = p.gamma = 0;
+    p.delta = 1;
+    p.initial_division = false;
+    return p;
+  }
+  if (name == "without_segmentation_placement") {  // Table 1: lambda6 = lambda7 = 0
+    p.segmentation_placement = false;
+    p.lambda6 = p.lambda7 = 0;
+    return p;
+  }
+  if (name == "without_direct_search") return p.direct_search = false, p;
+  if (name == "without_initial_division") return p.initial_division = false, p;
+  if (name == "without_edge_points") return p.edge_points = false, p;
+  std::string known;
+  for (const char* const* n = kPresets; *n; ++n) known += std::string(known.empty() ? "" : ", ") + *n;
+  throw InputError("unknown preset '" + name + "' (known: " + known + ")");
+}
+
+const char* const* preset_names() { return kPresets; }
+
+}  // namespace semcollapse
