@@ -14,28 +14,12 @@ namespace {
 
 constexpr int kLeafSize = 4;
 
-struct Box {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  void extend(const Vec3& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  /// Lower bound of the squared distance from p to anything inside the box.
-  double sq_distance(const Vec3& p) const {
-    return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
-  }
-};
+/// Lower bound of the squared distance from p to anything inside the box [lo, hi].
+double sq_distance_to_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+}
 
 }  // namespace
-
-// Nodes are stored depth first: an inner node's first child follows it, `second` is
-// the index of the other one; a leaf (second < 0) holds triangles [begin, end).
-struct TriangleIndex::Node {
-  Box box;
-  int begin, end;
-  int second;
-};
 
 TriangleIndex::TriangleIndex(const std::vector<Vec3>& vertices, const std::vector<Face>& faces) {
   const int n = static_cast<int>(faces.size());
@@ -51,21 +35,24 @@ TriangleIndex::TriangleIndex(const std::vector<Vec3>& vertices, const std::vecto
     centroid[f] = (vertices[faces[f][0]] + vertices[faces[f][1]] + vertices[faces[f][2]]) / 3;
   face_of_.resize(n);
   std::iota(face_of_.begin(), face_of_.end(), 0);
-  nodes_.reserve(2 * (n / kLeafSize + 1));
 
   // Median split of the centroids along the longest axis of their bounds.
   auto build = [&](auto&& self, int begin, int end) -> void {
     const int index = static_cast<int>(nodes_.size());
-    nodes_.push_back({Box(), begin, end, -1});
-    Box box, centres;
+    const Vec3 inf = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 lo = inf, hi = -inf, centre_lo = inf, centre_hi = -inf;
     for (int i = begin; i < end; ++i) {
-      for (int v : faces[face_of_[i]]) box.extend(vertices[v]);
-      centres.extend(centroid[face_of_[i]]);
+      for (int v : faces[face_of_[i]]) {
+        lo = lo.cwiseMin(vertices[v]);
+        hi = hi.cwiseMax(vertices[v]);
+      }
+      centre_lo = centre_lo.cwiseMin(centroid[face_of_[i]]);
+      centre_hi = centre_hi.cwiseMax(centroid[face_of_[i]]);
     }
-    nodes_[index].box = box;
+    nodes_.push_back({lo, hi, begin, end, -1});
     if (end - begin <= kLeafSize) return;
     int axis;
-    (centres.hi - centres.lo).maxCoeff(&axis);
+    (centre_hi - centre_lo).maxCoeff(&axis);
     const int mid = begin + (end - begin) / 2;
     std::nth_element(face_of_.begin() + begin, face_of_.begin() + mid, face_of_.begin() + end,
                      [&](int f, int g) { return centroid[f][axis] < centroid[g][axis]; });
@@ -98,9 +85,9 @@ TriangleIndex::Hit TriangleIndex::nearest(const Vec3& p) const {
     int node;
     double bound;
   };
-  Entry stack[64];
+  Entry stack[64];  // median splits keep the depth near log2(n / kLeafSize)
   int top = 0;
-  stack[top++] = {0, nodes_[0].box.sq_distance(p)};
+  stack[top++] = {0, sq_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (entry.bound > best.sq_distance) continue;
@@ -114,8 +101,9 @@ TriangleIndex::Hit TriangleIndex::nearest(const Vec3& p) const {
       }
       continue;
     }
-    Entry first{entry.node + 1, nodes_[entry.node + 1].box.sq_distance(p)};
-    Entry second{node.second, nodes_[node.second].box.sq_distance(p)};
+    const Node &one = nodes_[entry.node + 1], &other = nodes_[node.second];
+    Entry first{entry.node + 1, sq_distance_to_box(p, one.lo, one.hi)};
+    Entry second{node.second, sq_distance_to_box(p, other.lo, other.hi)};
     if (second.bound < first.bound) std::swap(first, second);
     stack[top++] = second;
     stack[top++] = first;
@@ -126,7 +114,8 @@ TriangleIndex::Hit TriangleIndex::nearest(const Vec3& p) const {
 std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points) {
   std::vector<int> face(points.size());
   const auto n = static_cast<long>(points.size());
-#pragma omp parallel for schedule(dynamic, 256)
+  // Waking threads costs more than a small input takes.
+#pragma omp parallel for schedule(dynamic, 256) if (n > 1024)
   for (long i = 0; i < n; ++i) face[i] = index.nearest(points[i]).face;
   return face;
 }

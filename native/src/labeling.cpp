@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Geometry>  // cross(), used by geometry.hpp
+
 #include "semcollapse/adjacency.hpp"
 #include "semcollapse/errors.hpp"
 #include "semcollapse/geometry.hpp"

@@ -22,7 +22,12 @@ class TriangleIndex {
   Hit nearest(const Vec3& p) const;
 
  private:
-  struct Node;
+  // Stored depth first: an inner node's first child follows it, `second` is the
+  // index of the other; a leaf (second < 0) holds stored triangles [begin, end).
+  struct Node {
+    Vec3 lo, hi;  // bounding box
+    int begin, end, second;
+  };
   std::vector<Node> nodes_;
   std::vector<Vec3> a_, b_, c_;  // triangle corners in node order
   std::vector<int> face_of_;     // original face index of each stored triangle

@@ -14,10 +14,10 @@ struct Metrics {
   double max_distance = 0;   ///< larger of the two maxima (Table 1 "max distance")
   double wrong_point_percent = 0;  ///< points whose nearest result face has another label
   double contour_length = 0;       ///< interior edges between faces of different labels
-  std::size_t vertices = 0, edges = 0, faces = 0;
+  std::size_t vertices = 0, edges = 0, faces = 0;  ///< of the result; vertices referenced by faces
   std::size_t unknown_faces = 0;
   std::size_t non_manifold_edges = 0;  ///< edges shared by more than two faces
-  std::size_t degenerate_faces = 0;    ///< area below 1e-12 of the squared bounding-box diagonal
+  std::size_t degenerate_faces = 0;    ///< repeated vertex, or area <= 1e-12 x squared bounding-box diagonal
 };
 
 struct MetricsOptions {
@@ -27,6 +27,8 @@ struct MetricsOptions {
 };
 
 /// `result.face_labels` must be set. Coordinates of all three inputs share one frame.
+/// Distances are to the exact surfaces; samples are drawn with std::mt19937(seed).
+/// Throws InputError for invalid inputs.
 Metrics evaluate(const Mesh& original, const PointCloud& cloud, const Mesh& result,
                  const MetricsOptions& options = {});
 

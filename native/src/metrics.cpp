@@ -1,0 +1,134 @@
+#include "semcollapse/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>  // cross(), used by geometry.hpp
+
+#include "semcollapse/adjacency.hpp"
+#include "semcollapse/association.hpp"
+#include "semcollapse/errors.hpp"
+#include "semcollapse/geometry.hpp"
+
+namespace semcollapse {
+
+namespace {
+
+std::vector<Vec3> referenced_vertices(const Mesh& mesh) {
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (const Face& f : mesh.faces)
+    for (int v : f) used[v] = 1;
+  std::vector<Vec3> points;
+  for (std::size_t v = 0; v < used.size(); ++v)
+    if (used[v]) points.push_back(mesh.vertices[v]);
+  return points;
+}
+
+/// Area-uniform random points on the surface (none when it has no area).
+std::vector<Vec3> sample_surface(const Mesh& mesh, std::size_t count, unsigned seed) {
+  std::vector<double> cumulative(mesh.faces.size());
+  double total = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Face& t = mesh.faces[f];
+    total += triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    cumulative[f] = total;
+  }
+  if (!(total > 0)) return {};
+
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<Vec3> samples(count);
+  for (Vec3& s : samples) {
+    const double pick = uniform(random) * total;
+    const auto f = std::min<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) -
+                                             cumulative.begin(),
+                                         cumulative.size() - 1);
+    // sqrt of the first variate makes the barycentric point uniform over the triangle.
+    const double r = std::sqrt(uniform(random)), t = uniform(random);
+    const Face& tri = mesh.faces[f];
+    s = (1 - r) * mesh.vertices[tri[0]] + r * (1 - t) * mesh.vertices[tri[1]] + r * t * mesh.vertices[tri[2]];
+  }
+  return samples;
+}
+
+/// Mean and maximum distance from the points to the indexed surface.
+std::pair<double, double> distance_to(const TriangleIndex& surface, const std::vector<Vec3>& points) {
+  std::vector<double> distance(points.size());
+  const auto n = static_cast<long>(points.size());
+  // Waking threads costs more than a small input takes.
+#pragma omp parallel for schedule(dynamic, 256) if (n > 1024)
+  for (long i = 0; i < n; ++i) distance[i] = std::sqrt(surface.nearest(points[i]).sq_distance);
+  if (distance.empty()) return {0, 0};
+  double sum = 0, max = 0;  // summed in order: the same figure whatever the thread count
+  for (double d : distance) {
+    sum += d;
+    max = std::max(max, d);
+  }
+  return {sum / distance.size(), max};
+}
+
+}  // namespace
+
+std::size_t count_edges(const Mesh& mesh) { return edge_faces(mesh.faces).size(); }
+
+Metrics evaluate(const Mesh& original, const PointCloud& cloud, const Mesh& result,
+                 const MetricsOptions& options) {
+  validate(original);
+  validate(cloud);
+  validate(result);
+  if (result.face_labels.empty()) throw InputError("the result mesh has no face labels to evaluate");
+
+  Metrics m;
+  const TriangleIndex original_surface(original.vertices, original.faces);
+  const TriangleIndex result_surface(result.vertices, result.faces);
+
+  const std::vector<Vec3> original_points = referenced_vertices(original);
+  std::tie(m.mean_original_to_result, m.max_original_to_result) = distance_to(result_surface, original_points);
+  const std::size_t samples = options.samples ? options.samples : original_points.size();
+  std::tie(m.mean_result_to_original, m.max_result_to_original) =
+      distance_to(original_surface, sample_surface(result, samples, options.seed));
+  m.mean_distance = 0.5 * (m.mean_original_to_result + m.mean_result_to_original);
+  m.max_distance = std::max(m.max_original_to_result, m.max_result_to_original);
+
+  const std::vector<int> point_face = associate(result_surface, cloud.points);
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < point_face.size(); ++i) {
+    const int label = result.face_labels[point_face[i]];
+    if (label == options.unknown_label || label != cloud.labels[i]) ++wrong;
+  }
+  m.wrong_point_percent = 100.0 * wrong / cloud.points.size();
+
+  const std::vector<MeshEdge> edges = edge_faces(result.faces);
+  for (const MeshEdge& edge : edges) {
+    const std::vector<int>& around = edge.faces;
+    if (around.size() > 2) ++m.non_manifold_edges;
+    if (around.size() == 2 && result.face_labels[around[0]] != result.face_labels[around[1]])
+      m.contour_length += (result.vertices[edge.vertices[0]] - result.vertices[edge.vertices[1]]).norm();
+  }
+
+  const std::vector<Vec3> result_points = referenced_vertices(result);
+  Vec3 lo = result_points.front(), hi = lo;
+  for (const Vec3& p : result_points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double min_area = 1e-12 * (hi - lo).squaredNorm();
+  for (std::size_t f = 0; f < result.faces.size(); ++f) {
+    const Face& t = result.faces[f];
+    const bool repeats = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    if (repeats || triangle_area(result.vertices[t[0]], result.vertices[t[1]], result.vertices[t[2]]) <= min_area)
+      ++m.degenerate_faces;
+    if (result.face_labels[f] == options.unknown_label) ++m.unknown_faces;
+  }
+
+  m.vertices = result_points.size();
+  m.edges = edges.size();
+  m.faces = result.faces.size();
+  return m;
+}
+
+}  // namespace semcollapse
