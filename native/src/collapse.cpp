@@ -1,0 +1,521 @@
+#include "semcollapse/collapse.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <queue>
+
+#include <omp.h>
+
+#include "semcollapse/costs.hpp"
+#include "semcollapse/direct_search.hpp"
+#include "semcollapse/geometry.hpp"
+#include "semcollapse/objectives.hpp"
+#include "semcollapse/svm.hpp"
+
+namespace semcollapse {
+
+namespace {
+
+using EdgeHandle = TriMesh::EdgeHandle;
+using FaceHandle = TriMesh::FaceHandle;
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+using VertexHandle = TriMesh::VertexHandle;
+
+struct Candidate {
+  bool legal = false;
+  double cost = 0;
+  Vec3 position = Vec3::Zero();
+  HalfedgeHandle halfedge;  ///< collapses its from-vertex into its to-vertex
+};
+
+/// Per-thread working memory of a candidate evaluation, reused across edges.
+struct Scratch {
+  EdgeStar star;
+  std::vector<FaceHandle> faces;      ///< faces around the edge (incident to v0 or v1)
+  std::vector<FaceHandle> survivors;  ///< faces that remain, in new_faces order
+  std::vector<NewFace> new_faces;
+  std::vector<Vec3> old_normals;      ///< of each survivor
+  std::vector<int> link_ids;          ///< vertex ids of star.link
+  std::vector<int> points;            ///< ids of the points of `faces`
+  std::vector<int> labels;            ///< distinct majority labels of `faces`
+  std::vector<Plane> planes;
+  std::vector<Vec3> contour;
+  std::vector<Vec3> svm_points;
+  std::vector<char> svm_side;
+  DirectSearchProblem search;
+  StarCosts costs;
+};
+
+struct QueueEntry {
+  double cost;
+  int edge;
+  std::uint32_t version;
+  bool operator>(const QueueEntry& o) const { return cost != o.cost ? cost > o.cost : edge > o.edge; }
+};
+
+bool contains(const std::vector<FaceHandle>& v, FaceHandle f) {
+  for (FaceHandle g : v)
+    if (g == f) return true;
+  return false;
+}
+
+bool contains(const std::vector<int>& v, int x) {
+  for (int y : v)
+    if (y == x) return true;
+  return false;
+}
+
+class Engine {
+ public:
+  Engine(TriMesh& mesh, OpenMesh::FPropHandleT<std::vector<int>> face_points, const PointSet& cloud,
+         const Params& params, Progress* progress)
+      : m_(mesh),
+        face_points_(face_points),
+        cloud_(cloud),
+        params_(params),
+        progress_(progress),
+        with_points_(params.use_point_cloud && cloud.points && !cloud.points->empty()),
+        segmentation_(with_points_ && params.segmentation_placement && (params.lambda6 > 0 || params.lambda7 > 0)),
+        cos_max_fold_(std::cos(params.max_fold_angle * M_PI / 180)),
+        threads_(params.threads > 0 ? params.threads : omp_get_max_threads()),
+        scratch_(threads_) {
+    double diagonal2 = 0;
+    {
+      Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+      for (auto v : m_.vertices()) {
+        lo = lo.cwiseMin(to_eigen(m_.point(v)));
+        hi = hi.cwiseMax(to_eigen(m_.point(v)));
+      }
+      diagonal2 = (hi - lo).squaredNorm();
+    }
+    // Twice the smallest face area a collapse may create, squared (compared to |n|^2).
+    min_normal2_ = std::pow(2 * 1e-10 * diagonal2, 2);
+    if (with_points_) init_point_state();
+  }
+
+  CollapseStats run(std::size_t input_faces) {
+    std::size_t edges = 0, faces = 0;
+    for (auto e : m_.edges()) edges += !m_.status(e).deleted();
+    for (auto f : m_.faces()) faces += !m_.status(f).deleted();
+    const std::size_t start_edges = edges, start_faces = faces;
+    const double target_faces = params_.target_ratio * static_cast<double>(input_faces);
+
+    if (progress_) progress_->set(Phase::Costs, 0);
+    version_.assign(m_.n_edges(), 0);
+    std::vector<int> all;
+    for (auto e : m_.edges())
+      if (!m_.status(e).deleted()) all.push_back(e.idx());
+    evaluate_and_push(all);
+
+    CollapseStats& stats = stats_;
+    if (progress_) progress_->set(Phase::Collapse, 0);
+    std::vector<int> affected;
+    for (;;) {
+      if (params_.target_edges > 0 && edges <= params_.target_edges) {
+        stats.stop_reason = "target edges";
+        break;
+      }
+      if (params_.target_ratio > 0 && static_cast<double>(faces) <= target_faces) {
+        stats.stop_reason = "target ratio";
+        break;
+      }
+      if (queue_.empty()) {
+        stats.stop_reason = "no legal collapse";
+        break;
+      }
+      const QueueEntry top = queue_.top();
+      queue_.pop();
+      if (top.version != version_[top.edge] || m_.status(m_.edge_handle(top.edge)).deleted()) continue;
+      if (top.cost > params_.max_cost) {
+        stats.stop_reason = "max cost";
+        break;
+      }
+      const Candidate& c = candidates_[top.edge];
+      if (!m_.is_collapse_ok(c.halfedge)) {  // defensive: the star was re-evaluated after any change
+        ++stats.rejected;
+        continue;
+      }
+      const bool border = m_.is_boundary(m_.edge_handle(top.edge));
+      edges -= border ? 2 : 3;
+      faces -= border ? 1 : 2;
+      const VertexHandle kept = apply(c);
+      ++stats.collapses;
+
+      affected.clear();
+      ++stamp_;
+      edge_stamp_.resize(m_.n_edges(), 0);
+      auto touch = [&](VertexHandle u) {
+        for (auto e : m_.ve_range(u))
+          if (edge_stamp_[e.idx()] != stamp_) edge_stamp_[e.idx()] = stamp_, affected.push_back(e.idx());
+      };
+      touch(kept);
+      for (auto u : m_.vv_range(kept)) touch(u);
+      evaluate_and_push(affected);
+
+      if (progress_ && (stats.collapses & 63) == 0) {
+        progress_->check();
+        double fraction = 0;
+        if (params_.target_edges > 0 && start_edges > params_.target_edges)
+          fraction = std::max(fraction, double(start_edges - edges) / double(start_edges - params_.target_edges));
+        if (params_.target_ratio > 0 && start_faces > target_faces)
+          fraction = std::max(fraction, (double(start_faces) - faces) / (double(start_faces) - target_faces));
+        progress_->set_fraction(std::min(1.0, fraction));
+      }
+    }
+    stats.svm_fits = svm_fits_.load();
+    stats.direct_searches = direct_searches_.load();
+    return stats;
+  }
+
+ private:
+  // ---- point state: each face's points, majority label, mislabeled count ----
+
+  void init_point_state() {
+    const auto& points = *cloud_.points;
+    point_sq_.assign(points.size(), 0);
+    face_label_.assign(m_.n_faces(), kNoLabel);
+    face_mislabeled_.assign(m_.n_faces(), 0);
+    for (auto f : m_.faces()) {
+      if (m_.status(f).deleted()) continue;
+      Vec3 c[3];
+      corners(f, c);
+      for (int p : m_.property(face_points_, f))
+        point_sq_[p] = point_triangle_sq_distance(points[p], c[0], c[1], c[2]);
+      update_face_label(f);
+    }
+  }
+
+  void update_face_label(FaceHandle f) {
+    thread_local std::vector<int> labels;
+    labels.clear();
+    for (int p : m_.property(face_points_, f)) labels.push_back((*cloud_.labels)[p]);
+    const int label = majority_label(labels.data(), labels.size());
+    int wrong = 0;
+    for (int l : labels) wrong += l != label;
+    face_label_[f.idx()] = label;
+    face_mislabeled_[f.idx()] = wrong;
+  }
+
+  void corners(FaceHandle f, Vec3 c[3]) const {
+    int k = 0;
+    for (auto v : m_.fv_range(f)) c[k++] = to_eigen(m_.point(v));
+  }
+
+  // ---- candidate evaluation (read-only on the mesh: runs in parallel) ----
+
+  void evaluate_and_push(const std::vector<int>& edges) {
+    candidates_.resize(m_.n_edges());
+    const int n = static_cast<int>(edges.size());
+    std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads_) if (n > 8)
+    for (int i = 0; i < n; ++i) {
+      try {
+        candidates_[edges[i]] = evaluate(m_.edge_handle(edges[i]), scratch_[omp_get_thread_num()]);
+      } catch (...) {
+#pragma omp critical
+        error = std::current_exception();
+      }
+      if (i % 4096 == 4095 && progress_ && omp_get_thread_num() == 0 && stats_.collapses == 0)
+        progress_->set_fraction(double(i) / n);
+    }
+    if (error) std::rethrow_exception(error);
+    for (int e : edges) {
+      ++version_[e];
+      if (candidates_[e].legal) queue_.push({candidates_[e].cost, e, version_[e]});
+    }
+  }
+
+  Candidate evaluate(EdgeHandle e, Scratch& s) const {
+    Candidate c;
+    if (m_.status(e).deleted()) return c;
+    c.halfedge = m_.halfedge_handle(e, 0);
+    if (!m_.is_collapse_ok(c.halfedge)) {
+      c.halfedge = m_.halfedge_handle(e, 1);
+      if (!m_.is_collapse_ok(c.halfedge)) return c;
+    }
+    gather_star(c.halfedge, s);
+    const EdgeStar& star = s.star;
+
+    LeastSquares ls(0.5 * (star.v0 + star.v1));
+    add_volume_preservation(ls, star, params_.lambda1);
+    add_volume_optimisation(ls, star, params_.lambda2);
+    add_boundary_preservation(ls, star, params_.lambda3);
+    add_boundary_optimisation(ls, star, params_.lambda4);
+    add_triangle_shape(ls, star, params_.lambda5);
+    if (segmentation_) add_segmentation_objectives(c.halfedge, ls, s);
+    c.position = ls.solve();
+    if (!placement_is_legal(c.position, s)) return c;
+
+    c.legal = true;
+    c.cost = params_.delta * ls.residual(c.position);
+    if (with_points_) c.cost += point_cost_change(c.position, s);
+    return c;
+  }
+
+  void gather_star(HalfedgeHandle h, Scratch& s) const {
+    const VertexHandle v0 = m_.from_vertex_handle(h), v1 = m_.to_vertex_handle(h);
+    EdgeStar& star = s.star;
+    star.clear();
+    s.faces.clear();
+    s.survivors.clear();
+    s.new_faces.clear();
+    s.old_normals.clear();
+    s.link_ids.clear();
+    star.v0 = to_eigen(m_.point(v0));
+    star.v1 = to_eigen(m_.point(v1));
+    auto moves = [&](VertexHandle v) { return v == v0 || v == v1; };
+
+    for (VertexHandle v : {v0, v1})
+      for (auto f : m_.vf_range(v))
+        if (!contains(s.faces, f)) s.faces.push_back(f);
+
+    for (FaceHandle f : s.faces) {
+      // Rotate the face so that its first corner is a moving vertex.
+      HalfedgeHandle first = m_.halfedge_handle(f);
+      while (!moves(m_.from_vertex_handle(first))) first = m_.next_halfedge_handle(first);
+      const HalfedgeHandle second = m_.next_halfedge_handle(first);
+      const VertexHandle a = m_.from_vertex_handle(first), b = m_.to_vertex_handle(first),
+                         cc = m_.to_vertex_handle(second);
+      const std::array<Vec3, 3> tri = {to_eigen(m_.point(a)), to_eigen(m_.point(b)), to_eigen(m_.point(cc))};
+      star.faces.push_back(tri);
+      if (moves(b) || moves(cc)) continue;  // incident to both: vanishes
+      NewFace nf;
+      nf.b = tri[1];
+      nf.c = tri[2];
+      nf.b_id = b.idx();
+      nf.c_id = cc.idx();
+      const FaceHandle outside = m_.opposite_face_handle(second);
+      nf.outside_label = with_points_ && outside.is_valid() ? face_label_[outside.idx()] : kNoLabel;
+      s.new_faces.push_back(nf);
+      s.survivors.push_back(f);
+      s.old_normals.push_back(area_normal(tri[0], tri[1], tri[2]));
+    }
+
+    for (VertexHandle v : {v0, v1})
+      for (auto he : m_.voh_range(v)) {
+        const VertexHandle w = m_.to_vertex_handle(he);
+        if (v == v1 && w == v0) continue;  // the edge itself, seen from v0 already
+        if (m_.is_boundary(he))
+          star.border.push_back({star_point(v), star_point(w), true, moves(w)});
+        else if (m_.is_boundary(m_.opposite_halfedge_handle(he)))
+          star.border.push_back({star_point(w), star_point(v), moves(w), true});
+        if (!moves(w) && !contains(s.link_ids, w.idx())) {
+          s.link_ids.push_back(w.idx());
+          star.link.push_back(star_point(w));
+        }
+      }
+
+    s.points.clear();
+    if (with_points_)
+      for (FaceHandle f : s.faces)
+        for (int p : m_.property(face_points_, f)) s.points.push_back(p);
+  }
+
+  Vec3 star_point(VertexHandle v) const { return to_eigen(m_.point(v)); }
+
+  // ---- label preservation and contour objectives (eq. 6-8) ----
+
+  void add_segmentation_objectives(HalfedgeHandle h, LeastSquares& ls, Scratch& s) const {
+    s.contour.clear();
+    for (VertexHandle v : {m_.from_vertex_handle(h), m_.to_vertex_handle(h)})
+      if (on_contour(v)) s.contour.push_back(star_point(v));
+    add_contour_points(ls, s.contour, params_.lambda7);
+
+    s.labels.clear();
+    for (FaceHandle f : s.faces) {
+      const int l = face_label_[f.idx()];
+      if (l != kNoLabel && !contains(s.labels, l)) s.labels.push_back(l);
+    }
+    if (s.labels.size() < 2 || params_.lambda6 == 0) return;
+    if (!fit_label_planes(s) && params_.direct_search) search_placement(s);
+    add_label_planes(ls, s.planes, params_.lambda6);
+  }
+
+  bool on_contour(VertexHandle v) const {
+    for (auto he : m_.voh_range(v)) {
+      const FaceHandle f = m_.face_handle(he), g = m_.opposite_face_handle(he);
+      if (!f.is_valid() || !g.is_valid()) continue;
+      const int a = face_label_[f.idx()], b = face_label_[g.idx()];
+      if (a != kNoLabel && b != kNoLabel && a != b) return true;
+    }
+    return false;
+  }
+
+  /// One plane between two labels, or one per label against the others.
+  /// Returns false when a plane separates poorly (more than svm_max_error wrong).
+  bool fit_label_planes(Scratch& s) const {
+    s.planes.clear();
+    const auto& labels = *cloud_.labels;
+    const std::size_t planes = s.labels.size() == 2 ? 1 : s.labels.size();
+    bool good = true;
+    for (std::size_t k = 0; k < planes; ++k) {
+      const int label = s.labels[k];
+      // Edge points first; all points of the star when one side has none.
+      for (bool svm_points_only : {true, false}) {
+        s.svm_points.clear();
+        s.svm_side.clear();
+        int positives = 0;
+        for (int p : s.points)
+          if (contains(s.labels, labels[p]) && (!svm_points_only || (*cloud_.svm_points)[p])) {
+            s.svm_points.push_back((*cloud_.points)[p]);
+            s.svm_side.push_back(labels[p] == label);
+            positives += labels[p] == label;
+          }
+        if (positives > 0 && positives < static_cast<int>(s.svm_side.size())) break;
+      }
+      const PlaneFit fit = fit_separating_plane(s.svm_points, s.svm_side, params_.svm_c);
+      svm_fits_.fetch_add(1, std::memory_order_relaxed);
+      if (!fit.valid) {
+        good = false;
+        continue;
+      }
+      if (fit.error_fraction > params_.svm_max_error) good = false;
+      s.planes.push_back(fit.plane);
+    }
+    return good;
+  }
+
+  /// Replaces the planes by the two meeting at the direct search's best line, when it finds one.
+  void search_placement(Scratch& s) const {
+    DirectSearchProblem& q = s.search;
+    q.v0 = s.star.v0;
+    q.v1 = s.star.v1;
+    q.link.clear();
+    for (const NewFace& f : s.new_faces) q.link.push_back({f.b, f.c});
+    Vec3 normal = Vec3::Zero();
+    for (const Vec3& n : s.old_normals) normal += n;
+    if (normal.norm() == 0 || q.link.empty()) return;
+    q.normal = normal.normalized();
+    q.points.clear();
+    q.labels.clear();
+    for (int p : s.points) {
+      q.points.push_back((*cloud_.points)[p]);
+      q.labels.push_back((*cloud_.labels)[p]);
+    }
+    direct_searches_.fetch_add(1, std::memory_order_relaxed);
+    const DirectSearchResult r = direct_search(q);
+    if (!r.found) return;
+    s.planes.assign(r.planes.begin(), r.planes.end());
+  }
+
+  // ---- legality: no inverted, degenerate or sharply folded face ----
+
+  bool placement_is_legal(const Vec3& v, Scratch& s) const {
+    const std::size_t n = s.new_faces.size();
+    if (n == 0) return false;
+    thread_local std::vector<Vec3> normals;
+    normals.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const NewFace& f = s.new_faces[i];
+      normals[i] = area_normal(v, f.b, f.c);
+      const double len2 = normals[i].squaredNorm();
+      if (len2 <= min_normal2_ || normals[i].dot(s.old_normals[i]) <= 0) return false;
+      normals[i] /= std::sqrt(len2);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j)  // faces sharing the spoke (v, c_i)
+        if (j != i && s.new_faces[j].b_id == s.new_faces[i].c_id && normals[i].dot(normals[j]) < cos_max_fold_)
+          return false;
+      const FaceHandle outside = m_.opposite_face_handle(
+          m_.next_halfedge_handle(face_halfedge_from(s.survivors[i], s.new_faces[i].b_id)));
+      if (outside.is_valid()) {
+        Vec3 c[3];
+        corners(outside, c);
+        const Vec3 no = area_normal(c[0], c[1], c[2]);
+        if (no.squaredNorm() > 0 && normals[i].dot(no.normalized()) < cos_max_fold_) return false;
+      }
+    }
+    return true;
+  }
+
+  /// The halfedge of face f that ends at vertex id `to`.
+  HalfedgeHandle face_halfedge_from(FaceHandle f, int to) const {
+    for (auto he : m_.fh_range(f))
+      if (m_.to_vertex_handle(he).idx() == to) return he;
+    return m_.halfedge_handle(f);
+  }
+
+  // ---- point-cloud cost: after minus before (eq. 10-13) ----
+
+  double point_cost_change(const Vec3& v, Scratch& s) const {
+    StarState before;
+    for (int p : s.points) before.sq_distance += point_sq_[p];
+    for (FaceHandle f : s.faces) {
+      before.mislabeled += face_mislabeled_[f.idx()];
+      for (auto he : m_.fh_range(f)) {
+        const FaceHandle g = m_.opposite_face_handle(he);
+        if (!g.is_valid() || (contains(s.faces, g) && g.idx() < f.idx())) continue;  // each edge once
+        const int a = face_label_[f.idx()], b = face_label_[g.idx()];
+        if (a != kNoLabel && b != kNoLabel && a != b) before.contour += m_.calc_edge_length(he);
+      }
+    }
+    const StarState after = s.costs.evaluate(v, s.new_faces, s.points, *cloud_.points, *cloud_.labels);
+    return params_.alpha * (after.sq_distance - before.sq_distance) +
+           params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour);
+  }
+
+  // ---- applying a collapse ----
+
+  VertexHandle apply(const Candidate& c) {
+    Scratch& s = scratch_[0];
+    if (with_points_) gather_star(c.halfedge, s);  // the points to hand over
+    const VertexHandle kept = m_.to_vertex_handle(c.halfedge);
+    m_.collapse(c.halfedge);
+    m_.set_point(kept, to_openmesh(c.position));
+    if (!with_points_) return kept;
+
+    for (FaceHandle f : s.faces) m_.property(face_points_, f).clear();
+    thread_local std::vector<FaceHandle> around;
+    around.clear();
+    for (auto f : m_.vf_range(kept)) around.push_back(f);
+    const auto& points = *cloud_.points;
+    for (int p : s.points) {
+      double best = INFINITY;
+      FaceHandle best_face;
+      for (FaceHandle f : around) {
+        Vec3 t[3];
+        corners(f, t);
+        const double d = point_triangle_sq_distance(points[p], t[0], t[1], t[2]);
+        if (d < best) best = d, best_face = f;
+      }
+      m_.property(face_points_, best_face).push_back(p);
+      point_sq_[p] = best;
+    }
+    for (FaceHandle f : around) update_face_label(f);
+    return kept;
+  }
+
+  TriMesh& m_;
+  OpenMesh::FPropHandleT<std::vector<int>> face_points_;
+  const PointSet& cloud_;
+  const Params& params_;
+  Progress* progress_;
+  const bool with_points_, segmentation_;
+  const double cos_max_fold_;
+  const int threads_;
+  double min_normal2_ = 0;
+
+  std::vector<double> point_sq_;     ///< squared distance of each point to its face
+  std::vector<int> face_label_;      ///< majority label of each face, kNoLabel when empty
+  std::vector<int> face_mislabeled_;
+
+  std::vector<Scratch> scratch_;
+  std::vector<Candidate> candidates_;
+  std::vector<std::uint32_t> version_;
+  std::vector<std::uint32_t> edge_stamp_;
+  std::uint32_t stamp_ = 0;
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
+  CollapseStats stats_;
+  mutable std::atomic<std::size_t> svm_fits_{0}, direct_searches_{0};
+};
+
+}  // namespace
+
+CollapseStats collapse_edges(TriMesh& mesh, OpenMesh::FPropHandleT<std::vector<int>> face_points,
+                             const PointSet& cloud, const Params& params, std::size_t input_faces,
+                             Progress* progress) {
+  Engine engine(mesh, face_points, cloud, params, progress);
+  return engine.run(input_faces);
+}
+
+}  // namespace semcollapse

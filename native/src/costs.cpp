@@ -1,0 +1,66 @@
+#include "semcollapse/costs.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "semcollapse/geometry.hpp"
+
+namespace semcollapse {
+
+int majority_label(const int* labels, std::size_t count) {
+  int best = kNoLabel;
+  std::size_t best_count = 0;
+  // Few distinct labels per face: a quadratic count beats any map here.
+  for (std::size_t i = 0; i < count; ++i) {
+    const int l = labels[i];
+    if (best_count > 0 && l == best) continue;
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < count; ++j) n += labels[j] == l;
+    if (n > best_count || (n == best_count && l < best)) best = l, best_count = n;
+  }
+  return best;
+}
+
+StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
+                              const std::vector<Vec3>& points, const std::vector<int>& labels) {
+  StarState state;
+  const std::size_t n = point_ids.size();
+  assignment_.resize(n);
+  sq_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = points[point_ids[i]];
+    double best = std::numeric_limits<double>::infinity();
+    int best_face = 0;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
+      if (d < best) best = d, best_face = static_cast<int>(f);
+    }
+    assignment_[i] = best_face;
+    sq_[i] = best;
+    state.sq_distance += best;
+  }
+
+  // Majority label of each new face from the points it received.
+  face_labels_.assign(faces.size(), kNoLabel);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    scratch_labels_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (assignment_[i] == static_cast<int>(f)) scratch_labels_.push_back(labels[point_ids[i]]);
+    face_labels_[f] = majority_label(scratch_labels_.data(), scratch_labels_.size());
+    for (int l : scratch_labels_) state.mislabeled += l != face_labels_[f];
+  }
+
+  // Contour: link edges against the outside faces, spokes between new faces.
+  auto differ = [](int a, int b) { return a != kNoLabel && b != kNoLabel && a != b; };
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const NewFace& face = faces[f];
+    if (differ(face_labels_[f], face.outside_label)) state.contour += (face.c - face.b).norm();
+    // Spoke (v, c) of face f is spoke (v, b) of the face that follows it.
+    for (std::size_t g = 0; g < faces.size(); ++g)
+      if (g != f && faces[g].b_id == face.c_id && differ(face_labels_[f], face_labels_[g]))
+        state.contour += (face.c - v).norm();
+  }
+  return state;
+}
+
+}  // namespace semcollapse

@@ -1,0 +1,160 @@
+#include "semcollapse/pipeline.hpp"
+
+#include <chrono>
+#include <map>
+#include <random>
+
+#include <omp.h>
+
+#include "semcollapse/association.hpp"
+#include "semcollapse/collapse.hpp"
+#include "semcollapse/division.hpp"
+#include "semcollapse/edge_points.hpp"
+#include "semcollapse/errors.hpp"
+#include "semcollapse/labeling.hpp"
+
+namespace semcollapse {
+
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - start_).count();
+    start_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+struct Box {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  explicit Box(const std::vector<Vec3>& points) {
+    for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+};
+
+/// A cloud in another coordinate system than the mesh would silently label
+/// everything from a few border faces: refuse it.
+void check_overlap(const std::vector<Vec3>& mesh_vertices, const std::vector<Vec3>& points) {
+  const Box box(mesh_vertices);
+  const Vec3 margin = Vec3::Constant(0.05 * (box.hi - box.lo).norm());
+  std::size_t near = 0;
+  for (const Vec3& p : points)
+    near += (p.array() >= (box.lo - margin).array()).all() && (p.array() <= (box.hi + margin).array()).all();
+  if (2 * near < points.size())
+    throw InputError("only " + std::to_string(100 * near / points.size()) +
+                     "% of the points lie within the mesh's bounding box: the point cloud does not overlap "
+                     "the mesh (different coordinate systems?)");
+}
+
+/// The per-point values mesh boundaries must follow: labels, instances, or
+/// each distinct (label, instance) pair.
+std::vector<int> boundary_values(const std::vector<int>& labels, const std::vector<int>& instances,
+                                 Boundaries boundaries) {
+  if (boundaries == Boundaries::Label) return labels;
+  if (instances.empty()) throw InputError("boundaries follow instances, but the point cloud has no instance ids");
+  if (boundaries == Boundaries::Instance) return instances;
+  std::map<std::pair<int, int>, int> ids;
+  std::vector<int> values(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    values[i] = ids.emplace(std::pair{labels[i], instances[i]}, static_cast<int>(ids.size())).first->second;
+  return values;
+}
+
+/// The cloud in the local frame, subsampled to params.point_fraction.
+PointCloud local_cloud(const PointCloud& cloud, const Vec3& origin, const Params& params) {
+  PointCloud local;
+  std::mt19937 random(params.seed);
+  std::bernoulli_distribution keep(params.point_fraction);
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (params.point_fraction < 1 && !keep(random)) continue;
+    local.points.push_back(cloud.points[i] - origin);
+    local.labels.push_back(cloud.labels[i]);
+    if (!cloud.instances.empty()) local.instances.push_back(cloud.instances[i]);
+  }
+  if (local.points.empty()) throw InputError("point_fraction leaves no point");
+  return local;
+}
+
+}  // namespace
+
+Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress) {
+  params.validate();
+  validate(input);
+  validate(cloud);
+  Progress quiet;
+  if (!progress) progress = &quiet;
+  if (params.threads > 0) omp_set_num_threads(params.threads);
+  Result result;
+  RunStats& stats = result.stats;
+  stats.input_faces = input.faces.size();
+  Stopwatch clock;
+
+  // Work around the bounding-box centre: national-grid coordinates keep their precision.
+  const Vec3 origin = bounding_box_centre(input.vertices);
+  Mesh mesh;
+  mesh.vertices = input.vertices;
+  mesh.faces = input.faces;
+  translate(mesh.vertices, -origin);
+  const PointCloud points = local_cloud(cloud, origin, params);
+  check_overlap(mesh.vertices, points.points);
+  const std::vector<int> values = boundary_values(points.labels, points.instances, params.boundaries);
+  TriMesh tri = to_trimesh(mesh);  // face i of `mesh` is face handle i of `tri`
+
+  progress->set(Phase::Association, 0);
+  OpenMesh::FPropHandleT<std::vector<int>> face_points;
+  tri.add_property(face_points);
+  std::vector<char> svm_points;
+  if (params.use_point_cloud) {
+    const std::vector<int> point_face = associate(TriangleIndex(mesh.vertices, mesh.faces), points.points);
+    for (std::size_t p = 0; p < point_face.size(); ++p)
+      tri.property(face_points, tri.face_handle(point_face[p])).push_back(static_cast<int>(p));
+    svm_points = params.edge_points ? find_edge_points(points.points, values, params.edge_point_neighbours)
+                                    : std::vector<char>(points.points.size(), 1);
+  }
+  stats.seconds_association = clock.lap();
+  progress->check();
+
+  if (params.use_point_cloud && params.initial_division) {
+    progress->set(Phase::Division, 0);
+    DivisionOptions options;
+    options.svm_c = params.svm_c;
+    options.min_angle = params.division_angle;
+    options.max_rounds = params.max_division_rounds;
+    divide_mixed_faces(tri, face_points, points.points, values, options, progress);
+  }
+  stats.faces_after_division = tri.n_faces();
+  stats.seconds_division = clock.lap();
+
+  const PointSet set{&points.points, &values, &svm_points};
+  const CollapseStats collapse = collapse_edges(tri, face_points, set, params, input.faces.size(), progress);
+  stats.collapses = collapse.collapses;
+  stats.rejected_collapses = collapse.rejected;
+  stats.svm_fits = collapse.svm_fits;
+  stats.direct_searches = collapse.direct_searches;
+  stats.stop_reason = collapse.stop_reason;
+  stats.seconds_collapse = clock.lap();
+
+  // Final labels from an exact association of every point to the result (section 7).
+  progress->set(Phase::Labeling, 0);
+  tri.remove_property(face_points);
+  tri.garbage_collection();
+  result.mesh = to_mesh(tri);
+  const std::vector<int> point_face =
+      associate(TriangleIndex(result.mesh.vertices, result.mesh.faces), points.points);
+  const LabelingOptions labeling{params.min_occupancy, params.unknown_label};
+  result.mesh.face_labels = label_faces(result.mesh, point_face, points.labels, labeling);
+  if (!points.instances.empty())
+    result.mesh.face_instances = label_faces(result.mesh, point_face, points.instances, labeling);
+  translate(result.mesh.vertices, origin);
+  result.mesh.double_precision = input.double_precision;
+  stats.seconds_labeling = clock.lap();
+  progress->set(Phase::Done, 1);
+  return result;
+}
+
+}  // namespace semcollapse
