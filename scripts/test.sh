@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Sets up semcollapse and runs every test: the C++ suite (ctest), then the
+# Python, CLI and Blender suites (pytest). Exits non-zero on any failure.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+export SEMCOLLAPSE_BUILD=${SEMCOLLAPSE_BUILD:-$root/build}
+"$root/scripts/setup.sh"
+
+ctest --test-dir "$SEMCOLLAPSE_BUILD" --output-on-failure -j "$(nproc)"
+cd "$root"
+/usr/bin/python3 -m pytest tests
