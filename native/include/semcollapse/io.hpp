@@ -22,9 +22,14 @@ Mesh read_mesh(const std::string& path);
 /// extension). LAZ is rejected with a message to decompress it first.
 PointCloud read_points(const std::string& path, const PointReadOptions& options = {});
 
-/// Writes a binary little-endian PLY: vertices in the mesh's precision, faces with
-/// `int label` (and `int instance` when present) and `uchar red, green, blue`.
+/// Writes a binary little-endian PLY (ascii when `binary` is false): vertices in
+/// the mesh's precision, faces with `int label` (-1 when the mesh has no labels),
+/// `int instance` when present, and `uchar red, green, blue` from `classes`.
 /// The file appears complete or not at all (written to a temporary, then renamed).
-void write_mesh(const std::string& path, const Mesh& mesh, const ClassTable& classes);
+void write_mesh(const std::string& path, const Mesh& mesh, const ClassTable& classes, bool binary = true);
+
+/// Writes the cloud as a vertex-only PLY (binary little-endian, or ascii):
+/// `double x, y, z`, `int label`, and `int instance` when present. Atomic like write_mesh.
+void write_points(const std::string& path, const PointCloud& cloud, bool binary = true);
 
 }  // namespace semcollapse

@@ -1,0 +1,48 @@
+// Private to the I/O unit: byte-order primitives shared by the PLY and LAS
+// codecs, and the LAS reader that read_points dispatches to.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "semcollapse/io.hpp"
+
+namespace semcollapse::detail {
+
+constexpr bool host_big_endian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+
+/// The T stored at p (unaligned) in the given byte order.
+template <class T>
+T load(const char* p, bool big_endian) {
+  std::array<char, sizeof(T)> bytes;
+  std::memcpy(bytes.data(), p, sizeof(T));
+  if (big_endian != host_big_endian) std::reverse(bytes.begin(), bytes.end());
+  T value;
+  std::memcpy(&value, bytes.data(), sizeof(T));
+  return value;
+}
+
+/// Appends `value` to `out` in the given byte order.
+template <class T>
+void store(std::string& out, T value, bool big_endian) {
+  std::array<char, sizeof(T)> bytes;
+  std::memcpy(bytes.data(), &value, sizeof(T));
+  if (big_endian != host_big_endian) std::reverse(bytes.begin(), bytes.end());
+  out.append(bytes.data(), sizeof(T));
+}
+
+/// Property names match case-insensitively ("Classification" is "classification").
+inline bool same_name(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+/// Points of a LAS file whose whole content is `bytes` (starting with "LASF").
+PointCloud read_las_points(const std::string& path, const std::string& bytes, const PointReadOptions& options);
+
+}  // namespace semcollapse::detail
