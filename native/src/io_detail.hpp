@@ -43,6 +43,7 @@ inline bool same_name(std::string_view a, std::string_view b) {
 }
 
 /// Points of a LAS file whose whole content is `bytes` (starting with "LASF").
-PointCloud read_las_points(const std::string& path, const std::string& bytes, const PointReadOptions& options);
+PointCloud read_las_points(const std::string& path, const std::string& bytes,
+                           const PointReadOptions& options);
 
 }  // namespace semcollapse::detail

@@ -34,7 +34,8 @@ std::string laz_message(const std::string& path) {
 
 }  // namespace
 
-PointCloud read_las_points(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
+PointCloud read_las_points(const std::string& path, const std::string& bytes,
+                           const PointReadOptions& options) {
   const auto fail = [&](const std::string& why) { return InputError(path + ": " + why); };
   if (bytes.size() < header_size_1_0) throw fail("truncated LAS header");
   const char* header = bytes.data();
@@ -97,7 +98,8 @@ PointCloud read_las_points(const std::string& path, const std::string& bytes, co
   for (std::uint64_t i = 0; i < count; ++i) {
     const char* record = header + data_offset + i * record_length;
     Vec3 p;
-    for (int axis = 0; axis < 3; ++axis) p[axis] = field<std::int32_t>(record + 4 * axis) * scale[axis] + offset[axis];
+    for (int axis = 0; axis < 3; ++axis)
+      p[axis] = field<std::int32_t>(record + 4 * axis) * scale[axis] + offset[axis];
     cloud.points.push_back(p);
     cloud.labels.push_back(field<std::uint8_t>(record + class_at) & class_mask);
   }

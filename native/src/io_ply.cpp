@@ -34,7 +34,8 @@ std::string load_file(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
   std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
   in.seekg(0);
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) throw InputError(path + ": cannot read");
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw InputError(path + ": cannot read");
   return bytes;
 }
 
@@ -44,11 +45,11 @@ enum class Scalar { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 
 
 std::optional<Scalar> parse_scalar(const std::string& name) {
   static const std::pair<const char*, Scalar> names[] = {
-      {"char", Scalar::Int8},       {"int8", Scalar::Int8},       {"uchar", Scalar::UInt8},
-      {"uint8", Scalar::UInt8},     {"short", Scalar::Int16},     {"int16", Scalar::Int16},
-      {"ushort", Scalar::UInt16},   {"uint16", Scalar::UInt16},   {"int", Scalar::Int32},
-      {"int32", Scalar::Int32},     {"uint", Scalar::UInt32},     {"uint32", Scalar::UInt32},
-      {"float", Scalar::Float32},   {"float32", Scalar::Float32}, {"double", Scalar::Float64},
+      {"char", Scalar::Int8},      {"int8", Scalar::Int8},       {"uchar", Scalar::UInt8},
+      {"uint8", Scalar::UInt8},    {"short", Scalar::Int16},     {"int16", Scalar::Int16},
+      {"ushort", Scalar::UInt16},  {"uint16", Scalar::UInt16},   {"int", Scalar::Int32},
+      {"int32", Scalar::Int32},    {"uint", Scalar::UInt32},     {"uint32", Scalar::UInt32},
+      {"float", Scalar::Float32},  {"float32", Scalar::Float32}, {"double", Scalar::Float64},
       {"float64", Scalar::Float64}};
   for (const auto& [n, scalar] : names)
     if (name == n) return scalar;
@@ -118,10 +119,14 @@ Header parse_header(const std::string& path, const std::string& bytes) {
     if (keyword == "format") {
       std::string name;
       line >> name;
-      if (name == "ascii") header.format = Format::Ascii;
-      else if (name == "binary_little_endian") header.format = Format::BinaryLittleEndian;
-      else if (name == "binary_big_endian") header.format = Format::BinaryBigEndian;
-      else throw bad("unknown format '" + name + "'");
+      if (name == "ascii")
+        header.format = Format::Ascii;
+      else if (name == "binary_little_endian")
+        header.format = Format::BinaryLittleEndian;
+      else if (name == "binary_big_endian")
+        header.format = Format::BinaryBigEndian;
+      else
+        throw bad("unknown format '" + name + "'");
       have_format = true;
     } else if (keyword == "element") {
       Element element;
@@ -205,8 +210,10 @@ std::string number_text(double value) {
 /// The integer a value holds: indices, counts and labels (also when stored as floats) must be whole.
 int to_int(double value, const char* what) {
   const double rounded = std::round(value);
-  if (!(std::abs(value - rounded) <= 1e-6)) throw DataError{std::string(what) + " " + number_text(value) + " is not an integer"};
-  if (rounded < INT_MIN || rounded > INT_MAX) throw DataError{std::string(what) + " " + number_text(value) + " is out of range"};
+  if (!(std::abs(value - rounded) <= 1e-6))
+    throw DataError{std::string(what) + " " + number_text(value) + " is not an integer"};
+  if (rounded < INT_MIN || rounded > INT_MAX)
+    throw DataError{std::string(what) + " " + number_text(value) + " is out of range"};
   return static_cast<int>(rounded);
 }
 
@@ -316,8 +323,8 @@ Vec3 point_of(const Row& row, const std::array<int, 3>& xyz) {
 }
 
 // Common names of label and instance properties, by priority (matched case-insensitively).
-const std::vector<std::string> label_names = {"label",  "p:label", "scalar_label", "classification",
-                                              "scalar_classification", "class", "semantic"};
+const std::vector<std::string> label_names = {
+    "label", "p:label", "scalar_label", "classification", "scalar_classification", "class", "semantic"};
 const std::vector<std::string> instance_names = {"instance", "instance_id", "scalar_instance", "object",
                                                  "object_id"};
 
@@ -337,7 +344,8 @@ int semantic_property(const std::string& path, const Element& vertex, const std:
                    " (vertex properties: " + present + ")");
 }
 
-PointCloud read_ply_points(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
+PointCloud read_ply_points(const std::string& path, const std::string& bytes,
+                           const PointReadOptions& options) {
   const Header header = parse_header(path, bytes);
   const Element* vertex = find_element(header, "vertex");
   if (!vertex || vertex->count == 0) throw InputError(path + ": no points");
@@ -450,17 +458,19 @@ Mesh read_mesh(const std::string& path) {
   const auto vertex_index = [&](double value) {
     const int index = to_int(value, "vertex index");
     if (index < 0 || static_cast<std::size_t>(index) >= vertex->count)
-      throw DataError{"vertex index " + std::to_string(index) + " out of range (" + std::to_string(vertex->count) +
-                      " vertices)"};
+      throw DataError{"vertex index " + std::to_string(index) + " out of range (" +
+                      std::to_string(vertex->count) + " vertices)"};
     return index;
   };
   DataCursor cursor(bytes, header);
   for (const Element& element : header.elements) {
     if (&element == vertex) {
-      read_rows(path, cursor, element, -1, [&](const Row& row) { mesh.vertices.push_back(point_of(row, xyz)); });
+      read_rows(path, cursor, element, -1,
+                [&](const Row& row) { mesh.vertices.push_back(point_of(row, xyz)); });
     } else if (&element == face) {
       read_rows(path, cursor, element, indices, [&](const Row& row) {
-        if (row.list.size() < 3) throw DataError{"face with " + std::to_string(row.list.size()) + " vertices"};
+        if (row.list.size() < 3)
+          throw DataError{"face with " + std::to_string(row.list.size()) + " vertices"};
         // Polygons become a fan of triangles around their first corner, each keeping the face's semantics.
         const int first = vertex_index(row.list[0]);
         int previous = vertex_index(row.list[1]);
@@ -500,8 +510,10 @@ void write_mesh(const std::string& path, const Mesh& mesh, const ClassTable& cla
   DataWriter data(out, binary);
   for (const Vec3& v : mesh.vertices) {
     for (int axis = 0; axis < 3; ++axis) {
-      if (mesh.double_precision) data.put(v[axis]);
-      else data.put(static_cast<float>(v[axis]));
+      if (mesh.double_precision)
+        data.put(v[axis]);
+      else
+        data.put(static_cast<float>(v[axis]));
     }
     data.end_row();
   }

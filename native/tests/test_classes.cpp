@@ -44,7 +44,8 @@ TEST(ClassTable, GeneratedEntriesAreStableAndDistinct) {
   EXPECT_TRUE(generic.classes().empty());
   EXPECT_EQ(generic.lookup(7).name, "class 7");
   EXPECT_EQ(ClassTable::asprs().lookup(42).name, "class 42");
-  EXPECT_EQ(generic.lookup(42).rgb, ClassTable::asprs().lookup(42).rgb) << "the colour depends on the id only";
+  EXPECT_EQ(generic.lookup(42).rgb, ClassTable::asprs().lookup(42).rgb)
+      << "the colour depends on the id only";
   std::set<std::array<std::uint8_t, 3>> colours;
   for (int id = -50; id < 100; ++id)
     if (id != -1) colours.insert(generic.lookup(id).rgb);

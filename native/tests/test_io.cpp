@@ -1,6 +1,7 @@
 // PLY and LAS reading and writing: files are written by hand (text or bytes) so
 // that every format variant is exercised independently of the writer under test.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,8 +12,6 @@
 #include <functional>
 #include <limits>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "semcollapse/errors.hpp"
 #include "semcollapse/io.hpp"
@@ -48,6 +47,10 @@ struct Bytes {
     if (type == "float" || type == "float32") return put(static_cast<float>(value));
     return put(value);
   }
+  /// A triangle as `list uchar int`.
+  Bytes& triangle(int a, int b, int c) {
+    return put<std::uint8_t>(3).put<std::int32_t>(a).put<std::int32_t>(b).put<std::int32_t>(c);
+  }
 };
 
 std::string ply(const std::string& format, const std::string& header, const std::string& data) {
@@ -79,7 +82,8 @@ class TempFiles : public ::testing::Test {
 
 /// Runs `read`, expecting an InputError whose one-line message starts with the
 /// file name and contains `expected`.
-void expect_input_error(const std::function<void()>& read, const std::string& file, const std::string& expected) {
+void expect_input_error(const std::function<void()>& read, const std::string& file,
+                        const std::string& expected) {
   try {
     read();
     ADD_FAILURE() << "no InputError for " << file << " (expected: " << expected << ")";
@@ -130,8 +134,9 @@ TEST_F(PlyRead, BinaryBothByteOrdersReadLikeAscii) {
                                                       "3 2 0 1 -4\n")));
   for (const bool big_endian : {false, true}) {
     Bytes b{big_endian};
-    for (const auto& v : coordinates) b.put<float>(v[0]).put<float>(v[1]).put<float>(v[2]).put<std::uint8_t>(9);
-    b.put<std::uint8_t>(3).put<std::int32_t>(2).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int16_t>(-4);
+    for (const auto& v : coordinates)
+      b.put<float>(v[0]).put<float>(v[1]).put<float>(v[2]).put<std::uint8_t>(9);
+    b.triangle(2, 0, 1).put<std::int16_t>(-4);
     const std::string format = big_endian ? "binary_big_endian" : "binary_little_endian";
     const Mesh binary = read_mesh(write(format + ".ply", ply(format, header, b.data)));
     EXPECT_EQ(binary.vertices, ascii.vertices) << format;
@@ -148,7 +153,7 @@ TEST_F(PlyRead, FloatAndDoubleCoordinatesAreExact) {
       "element face 1\nproperty list uchar int vertex_indices\n";
   Bytes b;
   b.put(x).put(y).put(0.1).put(1.0).put(0.0).put(0.0).put(0.0).put(1.0).put(0.0);
-  b.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+  b.triangle(0, 1, 2);
   const Mesh binary = read_mesh(write("double.ply", ply("binary_little_endian", double_header, b.data)));
   EXPECT_TRUE(binary.double_precision);
   EXPECT_EQ(binary.vertices[0], Vec3(x, y, 0.1));
@@ -161,19 +166,20 @@ TEST_F(PlyRead, FloatAndDoubleCoordinatesAreExact) {
 
   Bytes f;
   f.put(0.1f).put(650000.125f).put(-3.3f).put(1.f).put(0.f).put(0.f).put(0.f).put(1.f).put(0.f);
-  f.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+  f.triangle(0, 1, 2);
   const Mesh single = read_mesh(write("float.ply", ply("binary_little_endian", triangle_header, f.data)));
   EXPECT_FALSE(single.double_precision);
   EXPECT_EQ(single.vertices[0], Vec3(double(0.1f), 650000.125, double(-3.3f)));
 }
 
 TEST_F(PlyRead, PolygonsAreFanTriangulated) {
-  const Mesh mesh = read_mesh(write("poly.ply", ply("ascii",
-                                                    "element vertex 6\nproperty float x\nproperty float y\n"
-                                                    "property float z\nelement face 3\n"
-                                                    "property list uchar int vertex_indices\nproperty int label\n",
-                                                    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 2 0\n2 2 0\n"
-                                                    "4 0 1 2 3 7\n5 0 1 2 4 3 8\n3 1 5 2 9\n")));
+  const Mesh mesh =
+      read_mesh(write("poly.ply", ply("ascii",
+                                      "element vertex 6\nproperty float x\nproperty float y\n"
+                                      "property float z\nelement face 3\n"
+                                      "property list uchar int vertex_indices\nproperty int label\n",
+                                      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 2 0\n2 2 0\n"
+                                      "4 0 1 2 3 7\n5 0 1 2 4 3 8\n3 1 5 2 9\n")));
   const std::vector<Face> expected = {{0, 1, 2}, {0, 2, 3}, {0, 1, 2}, {0, 2, 4}, {0, 4, 3}, {1, 5, 2}};
   EXPECT_EQ(mesh.faces, expected);
   EXPECT_EQ(mesh.face_labels, (std::vector<int>{7, 7, 8, 8, 8, 9}));
@@ -181,8 +187,8 @@ TEST_F(PlyRead, PolygonsAreFanTriangulated) {
 
 TEST_F(PlyRead, AnyListCountAndIndexTypes) {
   const std::pair<const char*, const char*> list_types[] = {
-      {"uchar", "int"}, {"uint8", "uint32"}, {"char", "short"}, {"ushort", "uint"}, {"int", "ushort"},
-      {"uint", "int32"}, {"int16", "uchar"}};
+      {"uchar", "int"},  {"uint8", "uint32"}, {"char", "short"}, {"ushort", "uint"},
+      {"int", "ushort"}, {"uint", "int32"},   {"int16", "uchar"}};
   for (const bool big_endian : {false, true}) {
     for (const auto& [count_type, index_type] : list_types) {
       const std::string header = std::string("element vertex 4\nproperty float x\nproperty float y\n") +
@@ -190,7 +196,8 @@ TEST_F(PlyRead, AnyListCountAndIndexTypes) {
                                  index_type + " vertex_index\n";
       Bytes b{big_endian};
       for (int i = 0; i < 12; ++i) b.put<float>(i);
-      b.put_as(count_type, 4).put_as(index_type, 3).put_as(index_type, 2).put_as(index_type, 1).put_as(index_type, 0);
+      b.put_as(count_type, 4);
+      for (const int index : {3, 2, 1, 0}) b.put_as(index_type, index);
       const std::string format = big_endian ? "binary_big_endian" : "binary_little_endian";
       const Mesh mesh = read_mesh(write("list.ply", ply(format, header, b.data)));
       EXPECT_EQ(mesh.faces, (std::vector<Face>{{3, 2, 1}, {3, 1, 0}})) << count_type << " " << index_type;
@@ -221,9 +228,10 @@ TEST_F(PlyRead, SkipsOtherElements) {
     b.put<std::uint8_t>(1).put<std::uint8_t>(2).put<float>(0.5f).put<float>(0.5f).put(0.25);
     b.put<std::uint8_t>(2).put<std::uint8_t>(0).put(1.0);
     for (const float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put(v);
-    b.put<std::int32_t>(2).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int16_t>(5);
-    b.put<std::int32_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2).put<std::int16_t>(-2);
-    b.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+    b.put<std::int32_t>(2).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int16_t>(5);  // edges
+    b.put<std::int32_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+    b.put<std::int16_t>(-2);
+    b.triangle(0, 1, 2);
     b.put<std::uint8_t>(6);
     for (const float v : {0.f, 0.f, 1.f, 0.f, 0.f, 1.f}) b.put(v);
     b.put<std::int32_t>(4).put<float>(60);
@@ -249,8 +257,9 @@ TEST_F(PlyRead, MalformedFilesAreRejected) {
   for (int i = 0; i < 9; ++i) truncated.put<float>(i == 4);
   truncated.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1);
   Bytes infinite;
-  for (const float v : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::infinity(), 0.f, 0.f, 1.f, 0.f}) infinite.put(v);
-  infinite.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+  for (const float v : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::infinity(), 0.f, 0.f, 1.f, 0.f})
+    infinite.put(v);
+  infinite.triangle(0, 1, 2);
   Bytes huge_list;
   for (int i = 0; i < 9; ++i) huge_list.put<float>(i);
   huge_list.put<std::int32_t>(1000000000).put<std::int32_t>(0);
@@ -267,8 +276,10 @@ TEST_F(PlyRead, MalformedFilesAreRejected) {
       {"not_ply", "solid cube\nfacet normal 0 0 1\n", "not a PLY file"},
       {"no_end", "ply\nformat ascii 1.0\nelement vertex 3\n", "PLY header has no end_header line"},
       {"no_format", "ply\nelement vertex 0\nend_header\n", "PLY header has no format line"},
-      {"bad_format", ply("binary_middle_endian", "", ""), "PLY header line 2: unknown format 'binary_middle_endian'"},
-      {"bad_type", ply("ascii", "element vertex 1\nproperty float16 x\n", ""), "line 4: unknown type 'float16'"},
+      {"bad_format", ply("binary_middle_endian", "", ""),
+       "PLY header line 2: unknown format 'binary_middle_endian'"},
+      {"bad_type", ply("ascii", "element vertex 1\nproperty float16 x\n", ""),
+       "line 4: unknown type 'float16'"},
       {"orphan_property", ply("ascii", "property float x\n", ""), "property before any element"},
       {"bad_count", ply("ascii", "element vertex -3\n", ""), "bad element count '-3'"},
       {"float_list_count", ply("ascii", "element face 1\nproperty list float int vertex_indices\n", ""),
@@ -278,15 +289,18 @@ TEST_F(PlyRead, MalformedFilesAreRejected) {
        "truncated binary data in element 'face' (row 1 of 1)"},
       {"truncated_ascii", ply("ascii", triangle_header, "0 0 0\n1 0 0\n0 1"),
        "truncated ascii data in element 'vertex' (row 3 of 3)"},
-      {"huge_count", ply("ascii", "element vertex 1000000000000\nproperty float x\nproperty float y\n"
-                                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\n",
-                         vertices),
+      {"huge_count",
+       ply("ascii",
+           "element vertex 1000000000000\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n",
+           vertices),
        "truncated ascii data in element 'vertex' (row 4 of 1000000000000)"},
       {"huge_list", ply("binary_little_endian", big_list_header, huge_list.data),
        "truncated binary data in element 'face' (row 1 of 1)"},
       {"index_too_big", ply("ascii", triangle_header, vertices + "3 0 1 3\n"),
        "vertex index 3 out of range (3 vertices) in element 'face' (row 1 of 1)"},
-      {"negative_index", ply("ascii", triangle_header, vertices + "3 0 -1 2\n"), "vertex index -1 out of range"},
+      {"negative_index", ply("ascii", triangle_header, vertices + "3 0 -1 2\n"),
+       "vertex index -1 out of range"},
       {"fractional_index", ply("ascii", triangle_header, vertices + "3 0 1.5 2\n"),
        "vertex index 1.5 is not an integer"},
       {"nan", ply("ascii", triangle_header, "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
@@ -295,20 +309,26 @@ TEST_F(PlyRead, MalformedFilesAreRejected) {
        "non-finite coordinate in element 'vertex' (row 2 of 3)"},
       {"bad_number", ply("ascii", triangle_header, "0 0 0\n1 0x1 0\n0 1 0\n3 0 1 2\n"), "bad number '0x1'"},
       {"two_corners", ply("ascii", triangle_header, vertices + "2 0 1\n"), "face with 2 vertices"},
-      {"no_faces", ply("ascii", "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                                "element face 0\nproperty list uchar int vertex_indices\n",
-                       vertices),
+      {"no_faces",
+       ply("ascii",
+           "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 0\nproperty list uchar int vertex_indices\n",
+           vertices),
        "no faces"},
-      {"vertex_only", ply("ascii", "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n",
-                          vertices),
+      {"vertex_only",
+       ply("ascii", "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n", vertices),
        "no faces"},
-      {"no_z", ply("ascii", "element vertex 3\nproperty float x\nproperty float y\n"
-                            "element face 1\nproperty list uchar int vertex_indices\n",
-                   "0 0\n1 0\n0 1\n3 0 1 2\n"),
+      {"no_z",
+       ply("ascii",
+           "element vertex 3\nproperty float x\nproperty float y\n"
+           "element face 1\nproperty list uchar int vertex_indices\n",
+           "0 0\n1 0\n0 1\n3 0 1 2\n"),
        "element 'vertex' has no property 'z'"},
-      {"no_indices", ply("ascii", "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                                  "element face 1\nproperty int vertex_indices\n",
-                         vertices + "0\n"),
+      {"no_indices",
+       ply("ascii",
+           "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 1\nproperty int vertex_indices\n",
+           vertices + "0\n"),
        "element 'face' has no list property 'vertex_indices'"},
   };
   for (const auto& c : cases) {
@@ -337,13 +357,15 @@ class IoReadPoints : public TempFiles {
 };
 
 TEST_F(IoReadPoints, EveryScalarTypeHoldsLabels) {
-  const char* types[] = {"char",  "uchar",  "short", "ushort", "int",    "uint",    "float",  "double",
-                         "int8",  "uint8",  "int16", "uint16", "int32",  "uint32",  "float32", "float64"};
+  const char* types[] = {"char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+                         "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
   for (const std::string type : types) {
     const bool is_signed = type[0] != 'u';
     const std::vector<int> labels = {0, 1, 100, is_signed ? -5 : 255};
-    const std::string header = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                               "property " + type + " label\n";
+    const std::string header =
+        "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+        "property " +
+        type + " label\n";
     std::string rows;
     for (int i = 0; i < 4; ++i) rows += std::to_string(i) + " 0 0 " + std::to_string(labels[i]) + "\n";
     EXPECT_EQ(read_points(write("ascii.ply", ply("ascii", header, rows))).labels, labels) << type;
@@ -359,17 +381,19 @@ TEST_F(IoReadPoints, EveryScalarTypeHoldsLabels) {
 }
 
 TEST_F(IoReadPoints, AutoDetectsLabelPropertyCaseInsensitively) {
-  for (const std::string name : {"label", "p:label", "Scalar_Label", "Classification", "scalar_Classification",
-                                 "CLASS", "semantic"}) {
-    const PointCloud points = read_points(cloud({"float intensity", "uchar " + name}, "0 0 0 0.5 3\n1 0 0 0.7 4\n"));
+  for (const std::string name :
+       {"label", "p:label", "Scalar_Label", "Classification", "scalar_Classification", "CLASS", "semantic"}) {
+    const PointCloud points =
+        read_points(cloud({"float intensity", "uchar " + name}, "0 0 0 0.5 3\n1 0 0 0.7 4\n"));
     EXPECT_EQ(points.label_property, name);
     EXPECT_EQ(points.labels, (std::vector<int>{3, 4})) << name;
   }
 }
 
 TEST_F(IoReadPoints, LabelPropertyPriority) {
-  EXPECT_EQ(read_points(cloud({"int class", "int scalar_label", "int label"}, "0 0 0 1 2 3\n1 0 0 1 2 3\n")).labels,
-            (std::vector<int>{3, 3}));
+  EXPECT_EQ(
+      read_points(cloud({"int class", "int scalar_label", "int label"}, "0 0 0 1 2 3\n1 0 0 1 2 3\n")).labels,
+      (std::vector<int>{3, 3}));
   EXPECT_EQ(read_points(cloud({"int class", "int classification"}, "0 0 0 1 2\n1 0 0 1 2\n")).label_property,
             "classification");
 }
@@ -407,7 +431,8 @@ TEST_F(IoReadPoints, MissingOrUnusableLabels) {
   expect_input_error([&] { read_points(file); }, file,
                      "no label property found (vertex properties: x, y, z, intensity)");
   file = cloud({"float scalar_label"}, "0 0 0 2\n1 0 0 2.5\n");
-  expect_input_error([&] { read_points(file); }, file, "label 2.5 is not an integer in element 'vertex' (row 2 of 2)");
+  expect_input_error([&] { read_points(file); }, file,
+                     "label 2.5 is not an integer in element 'vertex' (row 2 of 2)");
   file = cloud({"double label"}, "0 0 0 1e10\n1 0 0 2\n");
   expect_input_error([&] { read_points(file); }, file, "label 1e+10 is out of range");
   file = cloud({"list uchar int label"}, "0 0 0 1 4\n1 0 0 1 4\n");
@@ -419,14 +444,15 @@ TEST_F(IoReadPoints, MissingOrUnusableLabels) {
 }
 
 TEST_F(IoReadPoints, FloatLabelsAreRounded) {
-  const PointCloud points = read_points(cloud({"float scalar_classification"}, "0 0 0 2.0000001\n1 0 0 -0.0\n"));
+  const PointCloud points =
+      read_points(cloud({"float scalar_classification"}, "0 0 0 2.0000001\n1 0 0 -0.0\n"));
   EXPECT_EQ(points.labels, (std::vector<int>{2, 0}));
 }
 
 TEST_F(IoReadPoints, VertexElementOfAMesh) {
   Bytes b;
   for (int i = 0; i < 3; ++i) b.put<double>(i).put<double>(0).put<double>(0).put<std::int16_t>(-i);
-  b.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+  b.triangle(0, 1, 2);
   const std::string file =
       write("mesh.ply", ply("binary_little_endian",
                             "element vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
@@ -439,8 +465,9 @@ TEST_F(IoReadPoints, VertexElementOfAMesh) {
 
 TEST_F(IoReadPoints, FormatIsDetectedByContent) {
   const std::string ply_named_las =
-      write("cloud.las", ply("ascii", "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
-                                      "property int label\n",
+      write("cloud.las", ply("ascii",
+                             "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                             "property int label\n",
                              "1 2 3 4\n"));
   EXPECT_EQ(read_points(ply_named_las).labels, (std::vector<int>{4}));
   const std::string neither = write("cloud.xyz", "1 2 3 4\n");
@@ -463,7 +490,7 @@ struct LasSpec {
   std::size_t vlr_bytes = 0;    // between the header and the points
   double scale[3] = {0.01, 0.01, 0.01};
   double offset[3] = {0, 0, 0};
-  bool legacy_count = true;     // 1.4: also fill the 32-bit count
+  bool legacy_count = true;  // 1.4: also fill the 32-bit count
   std::uint8_t format_flags = 0;
 };
 
@@ -530,7 +557,8 @@ TEST_F(LasRead, EveryPointFormatAndVersion) {
       const PointCloud cloud = read_points(write("points.las", las_bytes(spec, points)));
       ASSERT_EQ(cloud.points.size(), 3u) << "1." << minor << " format " << format;
       EXPECT_TRUE(cloud.points[1].isApprox(Vec3(-1, 0, 0.05), 1e-15));
-      EXPECT_EQ(cloud.labels, (std::vector<int>{2, 6, format > 5 ? 200 : 31})) << "1." << minor << " format " << format;
+      EXPECT_EQ(cloud.labels, (std::vector<int>{2, 6, format > 5 ? 200 : 31}))
+          << "1." << minor << " format " << format;
       EXPECT_EQ(cloud.label_property, "classification");
       EXPECT_TRUE(cloud.instances.empty());
     }
@@ -554,7 +582,8 @@ TEST_F(LasRead, LargeOffsetsKeepTheScalePrecision) {
   spec.offset[0] = 650000;
   spec.offset[1] = 6860000;
   spec.offset[2] = -100;
-  const PointCloud cloud = read_points(write("grid.las", las_bytes(spec, {{123, 456, 789, 1}, {-1, 1, 0, 1}})));
+  const PointCloud cloud =
+      read_points(write("grid.las", las_bytes(spec, {{123, 456, 789, 1}, {-1, 1, 0, 1}})));
   EXPECT_NEAR(cloud.points[0].x(), 650000.123, 1e-9);
   EXPECT_NEAR(cloud.points[0].y(), 6860000.456, 1e-9);
   EXPECT_NEAR(cloud.points[0].z(), -99.211, 1e-12);
@@ -581,16 +610,16 @@ TEST_F(LasRead, LazIsRejected) {
   spec.format_flags = 0x80;
   const std::string compressed = write("tile.las", las_bytes(spec, las_points));
   expect_input_error([&] { read_points(compressed); }, compressed,
-                     "LAZ (compressed LAS) is not supported; decompress it first (e.g. laszip -i " + compressed +
-                         " -o " + path("tile_decompressed.las") + ")");
+                     "LAZ (compressed LAS) is not supported; decompress it first (e.g. laszip -i " +
+                         compressed + " -o " + path("tile_decompressed.las") + ")");
   spec.format_flags = 0x40;
   const std::string bit6 = write("tile6.las", las_bytes(spec, las_points));
   expect_input_error([&] { read_points(bit6); }, bit6, "LAZ (compressed LAS) is not supported");
   spec.format_flags = 0;
   const std::string laz = write("tile.laz", las_bytes(spec, las_points));
   expect_input_error([&] { read_points(laz); }, laz,
-                     "LAZ (compressed LAS) is not supported; decompress it first (e.g. laszip -i " + laz + " -o " +
-                         path("tile.las") + ")");
+                     "LAZ (compressed LAS) is not supported; decompress it first (e.g. laszip -i " + laz +
+                         " -o " + path("tile.las") + ")");
 }
 
 TEST_F(LasRead, MalformedFilesAreRejected) {
@@ -600,7 +629,8 @@ TEST_F(LasRead, MalformedFilesAreRejected) {
   const std::string header14_cut = write("header14.las", good.substr(0, 300));
   expect_input_error([&] { read_points(header14_cut); }, header14_cut, "truncated LAS header");
   const std::string points_cut = write("points.las", good.substr(0, good.size() - 1));
-  expect_input_error([&] { read_points(points_cut); }, points_cut, "truncated LAS point data (2 of 3 points present)");
+  expect_input_error([&] { read_points(points_cut); }, points_cut,
+                     "truncated LAS point data (2 of 3 points present)");
 
   std::string bad = good;
   poke<std::uint8_t>(bad, 104, 11);
@@ -662,7 +692,8 @@ std::string read_bytes(const std::string& path) {
 std::vector<std::string> leftovers(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().filename().string().find(".tmp-") != std::string::npos) names.push_back(entry.path().string());
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+      names.push_back(entry.path().string());
   return names;
 }
 
@@ -724,7 +755,8 @@ TEST_F(IoWrite, UnlabeledMeshIsUnknown) {
   write_mesh(file, mesh, ClassTable());
   EXPECT_EQ(read_mesh(file).face_labels, (std::vector<int>{-1, -1}));
   mesh.face_labels = {1};
-  expect_input_error([&] { write_mesh(file, mesh, ClassTable()); }, file, "face_labels has 1 entries for 2 faces");
+  expect_input_error([&] { write_mesh(file, mesh, ClassTable()); }, file,
+                     "face_labels has 1 entries for 2 faces");
 }
 
 TEST_F(IoWrite, FailedWriteLeavesNothing) {
@@ -780,7 +812,7 @@ fs::path dataset(const std::string& name) {
   return fs::path(__FILE__).parent_path() / "../../../shared/datasets" / name;
 }
 
-#define REQUIRE_DATASET(file)                                            \
+#define REQUIRE_DATASET(file) \
   if (!fs::exists(file)) GTEST_SKIP() << "dataset not found: " << (file)
 
 std::pair<int, int> label_range(const std::vector<int>& labels) {
