@@ -59,6 +59,32 @@ bool contains(const std::vector<FaceHandle>& v, FaceHandle f) {
   return false;
 }
 
+/// OpenMesh's is_collapse_ok() tags vertices as scratch, which races when edges
+/// are evaluated in parallel: the same topological checks, read-only.
+bool collapse_ok(const TriMesh& m, HalfedgeHandle h) {
+  const HalfedgeHandle o = m.opposite_halfedge_handle(h);
+  const VertexHandle v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+  if (m.status(m.edge_handle(h)).deleted() || m.status(v0).deleted() || m.status(v1).deleted()) return false;
+  // The apex of each face of the edge; its two other edges must not both be border edges.
+  auto apex = [&](HalfedgeHandle he, VertexHandle& v) {
+    if (m.is_boundary(he)) return true;
+    const HalfedgeHandle h1 = m.next_halfedge_handle(he), h2 = m.next_halfedge_handle(h1);
+    v = m.to_vertex_handle(h1);
+    return !(m.is_boundary(m.opposite_halfedge_handle(h1)) && m.is_boundary(m.opposite_halfedge_handle(h2)));
+  };
+  VertexHandle vl, vr;
+  if (!apex(h, vl) || !apex(o, vr) || vl == vr) return false;
+  // An interior edge between two border vertices would pinch the surface.
+  if (m.is_boundary(v0) && m.is_boundary(v1) && !m.is_boundary(h) && !m.is_boundary(o)) return false;
+  // Link condition: v0 and v1 share no neighbour but the apexes.
+  for (auto a : m.vv_range(v0)) {
+    if (a == vl || a == vr || a == v1) continue;
+    for (auto b : m.vv_range(v1))
+      if (a == b) return false;
+  }
+  return true;
+}
+
 bool contains(const std::vector<int>& v, int x) {
   for (int y : v)
     if (y == x) return true;
@@ -131,7 +157,7 @@ class Engine {
         break;
       }
       const Candidate& c = candidates_[top.edge];
-      if (!m_.is_collapse_ok(c.halfedge)) {  // defensive: the star was re-evaluated after any change
+      if (!collapse_ok(m_, c.halfedge)) {  // defensive: the star was re-evaluated after any change
         ++stats.rejected;
         continue;
       }
@@ -229,9 +255,9 @@ class Engine {
     Candidate c;
     if (m_.status(e).deleted()) return c;
     c.halfedge = m_.halfedge_handle(e, 0);
-    if (!m_.is_collapse_ok(c.halfedge)) {
+    if (!collapse_ok(m_, c.halfedge)) {
       c.halfedge = m_.halfedge_handle(e, 1);
-      if (!m_.is_collapse_ok(c.halfedge)) return c;
+      if (!collapse_ok(m_, c.halfedge)) return c;
     }
     gather_star(c.halfedge, s);
     const EdgeStar& star = s.star;

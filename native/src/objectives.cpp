@@ -87,8 +87,17 @@ void add_boundary_optimisation(LeastSquares& ls, const EdgeStar& star, double la
   }
 }
 
+// The paper's rows v = v_k have units of length where the volume rows have
+// units of volume: taken literally, the balance depends on the unit of the
+// coordinates (at Bunny scale, in metres, they would dominate and reduce the
+// placement to Laplacian smoothing). Scaling them by the star's squared size
+// makes every placement row a volume, so the result does not depend on the unit.
 void add_triangle_shape(LeastSquares& ls, const EdgeStar& star, double lambda5) {
-  for (const Vec3& k : star.link) ls.add_rows(Eigen::Matrix3d::Identity(), k, lambda5);
+  if (star.link.empty()) return;
+  const Vec3 mid = 0.5 * (star.v0 + star.v1);
+  double size2 = 0;
+  for (const Vec3& k : star.link) size2 += (k - mid).squaredNorm() / star.link.size();
+  for (const Vec3& k : star.link) ls.add_rows(Eigen::Matrix3d::Identity(), k, lambda5 * size2);
 }
 
 void add_label_planes(LeastSquares& ls, const std::vector<Plane>& planes, double lambda6) {

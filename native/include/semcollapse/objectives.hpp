@@ -62,7 +62,8 @@ void add_volume_preservation(LeastSquares& ls, const EdgeStar& star, double lamb
 void add_volume_optimisation(LeastSquares& ls, const EdgeStar& star, double lambda2);   // eq. 2
 void add_boundary_preservation(LeastSquares& ls, const EdgeStar& star, double lambda3); // eq. 3
 void add_boundary_optimisation(LeastSquares& ls, const EdgeStar& star, double lambda4); // eq. 4
-void add_triangle_shape(LeastSquares& ls, const EdgeStar& star, double lambda5);        // eq. 5
+/// Eq. 5, rows weighted by lambda5 times the star's squared size (see objectives.cpp).
+void add_triangle_shape(LeastSquares& ls, const EdgeStar& star, double lambda5);
 /// Label preservation (eq. 6 and 7): v on each plane.
 void add_label_planes(LeastSquares& ls, const std::vector<Plane>& planes, double lambda6);
 /// Segmentation contour (eq. 8): v towards each contour vertex of the edge.
