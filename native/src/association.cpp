@@ -30,11 +30,16 @@ TriangleIndex::TriangleIndex(const std::vector<Vec3>& vertices, const std::vecto
                          std::to_string(vertices.size()));
   if (n == 0) return;
 
-  std::vector<Vec3> centroid(n);
-  for (int f = 0; f < n; ++f)
-    centroid[f] = (vertices[faces[f][0]] + vertices[faces[f][1]] + vertices[faces[f][2]]) / 3;
+  std::vector<Vec3> lo_of(n), hi_of(n), centroid(n);
+  for (int f = 0; f < n; ++f) {
+    const Vec3 &a = vertices[faces[f][0]], &b = vertices[faces[f][1]], &c = vertices[faces[f][2]];
+    lo_of[f] = a.cwiseMin(b).cwiseMin(c);
+    hi_of[f] = a.cwiseMax(b).cwiseMax(c);
+    centroid[f] = (a + b + c) / 3;
+  }
   face_of_.resize(n);
   std::iota(face_of_.begin(), face_of_.end(), 0);
+  nodes_.reserve(n);  // leaves hold at least two triangles: fewer than n nodes
 
   // Median split of the centroids along the longest axis of their bounds.
   auto build = [&](auto&& self, int begin, int end) -> void {
@@ -42,12 +47,11 @@ TriangleIndex::TriangleIndex(const std::vector<Vec3>& vertices, const std::vecto
     const Vec3 inf = Vec3::Constant(std::numeric_limits<double>::infinity());
     Vec3 lo = inf, hi = -inf, centre_lo = inf, centre_hi = -inf;
     for (int i = begin; i < end; ++i) {
-      for (int v : faces[face_of_[i]]) {
-        lo = lo.cwiseMin(vertices[v]);
-        hi = hi.cwiseMax(vertices[v]);
-      }
-      centre_lo = centre_lo.cwiseMin(centroid[face_of_[i]]);
-      centre_hi = centre_hi.cwiseMax(centroid[face_of_[i]]);
+      const int f = face_of_[i];
+      lo = lo.cwiseMin(lo_of[f]);
+      hi = hi.cwiseMax(hi_of[f]);
+      centre_lo = centre_lo.cwiseMin(centroid[f]);
+      centre_hi = centre_hi.cwiseMax(centroid[f]);
     }
     nodes_.push_back({lo, hi, begin, end, -1});
     if (end - begin <= kLeafSize) return;

@@ -57,13 +57,13 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
     const double expected = density * area[f];
     int count = 0;
     for (const auto& [v, c] : votes[f]) count += c;
-    if (expected < 1)
-      pending[f] = 1;
-    else if (count > 0 && count >= options.min_occupancy * expected)
+    if (count > 0 && count >= options.min_occupancy * expected)
       value[f] = heaviest(votes[f]);
+    else if (expected < 1)
+      pending[f] = 1;  // too small to be expected to hold a point: its neighbours decide
   }
 
-  // Faces too small to hold a point: shared edge length of each pending face with its neighbours.
+  // Shared edge length of each pending face with its neighbours.
   std::vector<std::vector<std::pair<int, double>>> neighbours(n);
   for (const MeshEdge& edge : edge_faces(mesh.faces)) {
     const double length = (mesh.vertices[edge.vertices[0]] - mesh.vertices[edge.vertices[1]]).norm();
@@ -78,8 +78,7 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   std::vector<int> waiting;
   for (int f = 0; f < n; ++f)
     if (pending[f]) waiting.push_back(f);
-  for (std::size_t before = 0; waiting.size() != before;) {
-    before = waiting.size();
+  while (true) {
     std::vector<int> filled, still;
     for (int f : waiting) {
       std::map<int, double> shared;
@@ -92,6 +91,7 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
         filled.push_back(f);
       }
     }
+    if (filled.empty()) break;
     for (int f : filled) pending[f] = 0;
     waiting.swap(still);
   }

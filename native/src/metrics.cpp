@@ -43,10 +43,9 @@ std::vector<Vec3> sample_surface(const Mesh& mesh, std::size_t count, unsigned s
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::vector<Vec3> samples(count);
   for (Vec3& s : samples) {
-    const double pick = uniform(random) * total;
-    const auto f = std::min<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) -
-                                             cumulative.begin(),
-                                         cumulative.size() - 1);
+    const auto above = std::upper_bound(cumulative.begin(), cumulative.end(), uniform(random) * total);
+    // The min guards against the product rounding up to the total.
+    const std::size_t f = std::min<std::size_t>(above - cumulative.begin(), cumulative.size() - 1);
     // sqrt of the first variate makes the barycentric point uniform over the triangle.
     const double r = std::sqrt(uniform(random)), t = uniform(random);
     const Face& tri = mesh.faces[f];

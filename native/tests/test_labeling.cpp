@@ -81,7 +81,6 @@ TEST(Labeling, TooFewPointsIsUnknown) {
 TEST(Labeling, TinyFaceTakesTheNeighbourSharingTheLongestEdge) {
   const Mesh mesh = sliver_between_three();
   Votes votes;
-  votes.add(0, 9);  // too small to count: its own point is ignored
   votes.add(1, 1, 30);
   votes.add(2, 2, 30);
   votes.add(3, 3, 30);
@@ -89,8 +88,18 @@ TEST(Labeling, TinyFaceTakesTheNeighbourSharingTheLongestEdge) {
 
   // Two short sides of one value together outweigh the long base.
   Votes same_sides = votes;
-  std::fill(same_sides.value.begin() + 61, same_sides.value.end(), 2);
+  std::fill(same_sides.value.begin() + 60, same_sides.value.end(), 2);
   EXPECT_EQ(label(mesh, same_sides), (std::vector<int>{2, 1, 2, 2}));
+}
+
+TEST(Labeling, TinyFaceWithAPointKeepsItsMajority) {
+  const Mesh mesh = sliver_between_three();
+  Votes votes;
+  votes.add(0, 9);  // 0.2 expected: one point is more than its share
+  votes.add(1, 1, 30);
+  votes.add(2, 2, 30);
+  votes.add(3, 3, 30);
+  EXPECT_EQ(label(mesh, votes), (std::vector<int>{9, 1, 2, 3}));
 }
 
 TEST(Labeling, FillPropagatesThroughAChainOfTinyFaces) {
@@ -99,7 +108,6 @@ TEST(Labeling, FillPropagatesThroughAChainOfTinyFaces) {
   Votes votes;
   votes.add(0, 4, 20);
   votes.add(1, 4, 20);
-  votes.add(7, 8);  // ignored: the last face is tiny too
   EXPECT_EQ(label(mesh, votes), std::vector<int>(8, 4));
 }
 

@@ -15,10 +15,12 @@ struct LabelingOptions {
 
 /// One value per face of `mesh` from the values of the points associated with
 /// it (`point_face[i]` is the face of point i, -1 for none).
-/// Density = points / mesh area. A face expected to hold fewer than one point
-/// takes the value sharing most edge length with it among its labeled
-/// neighbours (recursively); otherwise a face with fewer than min_occupancy x
-/// expected points is unknown; otherwise the majority (ties: smallest value).
+/// Density = associated points / mesh area; a face's expected count = density x area.
+/// A face with at least one point and at least min_occupancy x expected points
+/// takes the majority of its points (ties: smallest value). Any other face is
+/// unknown, unless it is expected to hold fewer than one point: then it takes the
+/// value sharing most edge length with it among its valued neighbours (ties:
+/// smallest), filled in rounds through chains of such faces; none: unknown.
 std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_face,
                              const std::vector<int>& point_values, const LabelingOptions& options);
 
