@@ -14,7 +14,7 @@ class TriangleIndex {
  public:
   TriangleIndex(const std::vector<Vec3>& vertices, const std::vector<Face>& faces);
   struct Hit {
-    int face = -1;  ///< -1 only when the index holds no triangle
+    int face = -1;  ///< -1 (and an infinite distance) only when the index holds no triangle
     double sq_distance = 0;
     Vec3 closest = Vec3::Zero();
   };
