@@ -1,0 +1,118 @@
+// The whole method on generated scenes: semantics help, frames and inputs are respected.
+#include <gtest/gtest.h>
+
+#include "semcollapse/errors.hpp"
+#include "semcollapse/metrics.hpp"
+#include "semcollapse/pipeline.hpp"
+#include "synthetic.hpp"
+
+using namespace semcollapse;
+
+namespace {
+
+// Labels split by a circle and a line that cut through the grid's faces.
+int scene_label(double x, double y) {
+  if ((x - 6) * (x - 6) + (y - 6) * (y - 6) < 4.3) return 6;
+  return x + 0.37 * y < 3.3 ? 11 : 2;
+}
+
+struct Scene {
+  Mesh mesh = test::height_field(24, 10, test::bumps);
+  PointCloud cloud = test::sample_cloud(12000, 10, test::bumps, scene_label);
+};
+
+Params with_edges(Params p, std::size_t edges) {
+  p.target_edges = edges;
+  return p;
+}
+
+}  // namespace
+
+TEST(Pipeline, SemanticsReduceWrongPointsAgainstGeometricOnly) {
+  const Scene s;
+  const Result complete = simplify(s.mesh, s.cloud, with_edges(Params{}, 400));
+  const Result geometric = simplify(s.mesh, s.cloud, with_edges(preset("without_point_cloud"), 400));
+  const Metrics mc = evaluate(s.mesh, s.cloud, complete.mesh);
+  const Metrics mg = evaluate(s.mesh, s.cloud, geometric.mesh);
+  EXPECT_LT(mc.wrong_point_percent, mg.wrong_point_percent);
+  EXPECT_EQ(mc.non_manifold_edges, 0u);
+  EXPECT_EQ(mc.degenerate_faces, 0u);
+  EXPECT_LE(mc.edges, 400u);
+  EXPECT_EQ(complete.mesh.face_labels.size(), complete.mesh.faces.size());
+}
+
+TEST(Pipeline, LargeOffsetsChangeNothing) {
+  const Scene s;
+  Scene far = s;
+  const Vec3 offset(650000.25, 6860000.5, 120);
+  translate(far.mesh.vertices, offset);
+  translate(far.cloud.points, offset);
+  const Params p = with_edges(Params{}, 300);
+  const Result a = simplify(s.mesh, s.cloud, p);
+  const Result b = simplify(far.mesh, far.cloud, p);
+  ASSERT_EQ(a.mesh.faces, b.mesh.faces);
+  EXPECT_EQ(a.mesh.face_labels, b.mesh.face_labels);
+  // The SVM solver stops at a tolerance, so the rounding of the far frame may
+  // move a vertex by a few 1e-6 of the scene's size; nothing more.
+  for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i)
+    EXPECT_LT((b.mesh.vertices[i] - offset - a.mesh.vertices[i]).norm(), 1e-4);
+}
+
+TEST(Pipeline, InstancesBecomeFaceInstances) {
+  Scene s;
+  for (std::size_t i = 0; i < s.cloud.points.size(); ++i)
+    s.cloud.instances.push_back(s.cloud.labels[i] == 6 ? 17 : 0);
+  const Result r = simplify(s.mesh, s.cloud, with_edges(Params{}, 400));
+  ASSERT_EQ(r.mesh.face_instances.size(), r.mesh.faces.size());
+  int with_instance = 0;
+  for (std::size_t f = 0; f < r.mesh.faces.size(); ++f)
+    if (r.mesh.face_instances[f] == 17) {
+      ++with_instance;
+      EXPECT_EQ(r.mesh.face_labels[f], 6);
+    }
+  EXPECT_GT(with_instance, 0);
+}
+
+TEST(Pipeline, RejectsBadInputWithoutTouchingIt) {
+  const Scene s;
+  const Params p = with_edges(Params{}, 100);
+  Mesh empty;
+  EXPECT_THROW(simplify(empty, s.cloud, p), InputError);
+
+  Scene nan = s;
+  nan.mesh.vertices[3].x() = std::nan("");
+  EXPECT_THROW(simplify(nan.mesh, nan.cloud, p), InputError);
+
+  Scene away = s;
+  translate(away.cloud.points, Vec3(1000, 0, 0));
+  EXPECT_THROW(simplify(away.mesh, away.cloud, p), InputError);
+
+  Scene fin = s;  // a fin: a third face on an interior edge
+  fin.mesh.vertices.push_back({0.2, 0.2, 5});
+  fin.mesh.faces.push_back({fin.mesh.faces[0][0], fin.mesh.faces[0][1], int(fin.mesh.vertices.size()) - 1});
+  EXPECT_THROW(simplify(fin.mesh, fin.cloud, p), InputError);
+
+  Scene short_labels = s;
+  short_labels.cloud.labels.pop_back();
+  EXPECT_THROW(simplify(short_labels.mesh, short_labels.cloud, p), InputError);
+
+  EXPECT_THROW(simplify(s.mesh, s.cloud, Params{}), InputError);  // no stopping criterion
+}
+
+TEST(Pipeline, CancelThrowsAndLeavesTheInput) {
+  const Scene s;
+  const Scene copy = s;
+  Progress progress;
+  progress.cancel();
+  EXPECT_THROW(simplify(s.mesh, s.cloud, with_edges(Params{}, 100), &progress), Cancelled);
+  EXPECT_EQ(s.mesh.vertices, copy.mesh.vertices);
+  EXPECT_EQ(s.cloud.labels, copy.cloud.labels);
+}
+
+TEST(Pipeline, ProgressEndsDone) {
+  const Scene s;
+  Progress progress;
+  simplify(s.mesh, s.cloud, with_edges(Params{}, 600), &progress);
+  EXPECT_EQ(progress.phase(), Phase::Done);
+  EXPECT_EQ(progress.fraction(), 1.0);
+}
