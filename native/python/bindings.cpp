@@ -1,0 +1,390 @@
+// semcollapse._core: the native library on numpy arrays.
+//
+// This layer only converts. The package (python/semcollapse) checks shapes,
+// dtypes and ranges first and hands over C-contiguous float64 / int32 arrays;
+// the shape checks here only keep a direct caller of _core from reading out of
+// bounds. Every long call copies its inputs while it holds the GIL, then
+// releases it: the native code never touches a Python object.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "semcollapse/association.hpp"
+#include "semcollapse/classes.hpp"
+#include "semcollapse/errors.hpp"
+#include "semcollapse/io.hpp"
+#include "semcollapse/labeling.hpp"
+#include "semcollapse/metrics.hpp"
+#include "semcollapse/params.hpp"
+#include "semcollapse/pipeline.hpp"
+#include "semcollapse/progress.hpp"
+
+namespace py = pybind11;
+using namespace semcollapse;
+
+namespace {
+
+template <class T>
+using Array = py::array_t<T, py::array::c_style>;
+
+std::vector<Vec3> to_points(const Array<double>& a, const char* name) {
+  if (a.ndim() != 2 || a.shape(1) != 3) throw InputError(std::string(name) + " must have shape (n, 3)");
+  const auto v = a.unchecked<2>();
+  std::vector<Vec3> out(v.shape(0));
+  for (py::ssize_t i = 0; i < v.shape(0); ++i) out[i] = {v(i, 0), v(i, 1), v(i, 2)};
+  return out;
+}
+
+std::vector<Face> to_faces(const Array<int>& a, const char* name) {
+  if (a.ndim() != 2 || a.shape(1) != 3) throw InputError(std::string(name) + " must have shape (m, 3)");
+  const auto v = a.unchecked<2>();
+  std::vector<Face> out(v.shape(0));
+  for (py::ssize_t i = 0; i < v.shape(0); ++i) out[i] = {v(i, 0), v(i, 1), v(i, 2)};
+  return out;
+}
+
+std::vector<int> to_ints(const std::optional<Array<int>>& a, const char* name) {
+  if (!a) return {};
+  if (a->ndim() != 1) throw InputError(std::string(name) + " must be one-dimensional");
+  return std::vector<int>(a->data(), a->data() + a->size());
+}
+
+Array<double> from_points(const std::vector<Vec3>& points) {
+  Array<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto v = a.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < v.shape(0); ++i)
+    for (int k = 0; k < 3; ++k) v(i, k) = points[i][k];
+  return a;
+}
+
+Array<int> from_faces(const std::vector<Face>& faces) {
+  Array<int> a({static_cast<py::ssize_t>(faces.size()), py::ssize_t{3}});
+  auto v = a.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < v.shape(0); ++i)
+    for (int k = 0; k < 3; ++k) v(i, k) = faces[i][k];
+  return a;
+}
+
+/// None for an empty vector: the package maps "absent" to None, never to an empty array.
+py::object from_ints(const std::vector<int>& values) {
+  if (values.empty()) return py::none();
+  return Array<int>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
+py::dict mesh_dict(const Mesh& mesh) {
+  py::dict d;
+  d["vertices"] = from_points(mesh.vertices);
+  d["faces"] = from_faces(mesh.faces);
+  d["face_labels"] = from_ints(mesh.face_labels);
+  d["face_instances"] = from_ints(mesh.face_instances);
+  d["double_precision"] = mesh.double_precision;
+  return d;
+}
+
+Mesh make_mesh(const Array<double>& vertices, const Array<int>& faces,
+               const std::optional<Array<int>>& face_labels = std::nullopt,
+               const std::optional<Array<int>>& face_instances = std::nullopt) {
+  Mesh mesh;
+  mesh.vertices = to_points(vertices, "vertices");
+  mesh.faces = to_faces(faces, "faces");
+  mesh.face_labels = to_ints(face_labels, "face_labels");
+  mesh.face_instances = to_ints(face_instances, "face_instances");
+  validate(mesh);
+  return mesh;
+}
+
+PointCloud make_cloud(const Array<double>& points, const Array<int>& labels,
+                      const std::optional<Array<int>>& instances = std::nullopt) {
+  PointCloud cloud;
+  cloud.points = to_points(points, "points");
+  cloud.labels = to_ints(labels, "labels");
+  cloud.instances = to_ints(instances, "instances");
+  validate(cloud);
+  return cloud;
+}
+
+const char* boundaries_name(Boundaries b) {
+  switch (b) {
+    case Boundaries::Label: return "label";
+    case Boundaries::Instance: return "instance";
+    case Boundaries::Both: return "both";
+  }
+  return "label";
+}
+
+Boundaries parse_boundaries(const std::string& name) {
+  if (name == "label") return Boundaries::Label;
+  if (name == "instance") return Boundaries::Instance;
+  if (name == "both") return Boundaries::Both;
+  throw py::value_error("boundaries must be 'label', 'instance' or 'both', not '" + name + "'");
+}
+
+void bind_params(py::module_& m) {
+  py::class_<Params> params(m, "Params", "Every weight and switch of the method (params.hpp).");
+  params.def(py::init<>());
+  py::list fields;
+  auto field = [&](const char* name, auto member, const char* doc) {
+    params.def_readwrite(name, member, doc);
+    fields.append(name);
+  };
+  field("lambda1", &Params::lambda1, "Placement weight: volume preservation.");
+  field("lambda2", &Params::lambda2, "Placement weight: volumetric error minimisation.");
+  field("lambda3", &Params::lambda3, "Placement weight: boundary preservation.");
+  field("lambda4", &Params::lambda4, "Placement weight: surfacic (boundary) error minimisation.");
+  field("lambda5", &Params::lambda5, "Placement weight: triangle shape.");
+  field("lambda6", &Params::lambda6, "Placement weight: label preservation (SVM planes or direct-search line).");
+  field("lambda7", &Params::lambda7, "Placement weight: segmentation contour points.");
+  field("alpha", &Params::alpha, "Cost weight: squared point-to-face distances.");
+  field("beta", &Params::beta, "Cost weight: mislabeled points.");
+  field("gamma", &Params::gamma, "Cost weight: contour length.");
+  field("delta", &Params::delta, "Cost weight: placement residual.");
+  field("svm_c", &Params::svm_c, "Soft-margin SVM penalty C.");
+  field("svm_max_error", &Params::svm_max_error,
+        "Share of misclassified points above which an SVM fit falls back to direct search.");
+  field("edge_point_neighbours", &Params::edge_point_neighbours, "k of the k-nearest-neighbour edge-point test.");
+  field("max_fold_angle", &Params::max_fold_angle,
+        "Largest angle (degrees) between adjacent face normals a collapse may create.");
+  field("division_angle", &Params::division_angle,
+        "Plane/face angle (degrees) below which a face is split at its edge midpoints.");
+  field("max_division_rounds", &Params::max_division_rounds, "Upper bound on face-division rounds.");
+  field("use_point_cloud", &Params::use_point_cloud, "False: point-cloud costs and objectives 6-7 off.");
+  field("segmentation_placement", &Params::segmentation_placement, "Placement objectives 6 and 7.");
+  field("direct_search", &Params::direct_search, "Direct search when the SVM fit fails.");
+  field("initial_division", &Params::initial_division, "Divide mixed-label faces before collapsing.");
+  field("edge_points", &Params::edge_points, "Fit SVMs on edge points only (False: all points).");
+  field("point_fraction", &Params::point_fraction, "Share of the point cloud used, drawn at random.");
+  params.def_property(
+      "boundaries", [](const Params& p) { return boundaries_name(p.boundaries); },
+      [](Params& p, const std::string& name) { p.boundaries = parse_boundaries(name); },
+      "Which point property boundaries follow: 'label', 'instance' or 'both'.");
+  fields.append("boundaries");
+  field("min_occupancy", &Params::min_occupancy,
+        "Share of a face's expected point count below which it is labeled unknown.");
+  field("unknown_label", &Params::unknown_label, "Label of faces without enough points.");
+  field("target_edges", &Params::target_edges, "Stop at this many edges (0: off).");
+  field("target_ratio", &Params::target_ratio, "Stop at this share of the input faces (0: off).");
+  field("max_cost", &Params::max_cost, "Stop when the cheapest collapse costs more (inf: off).");
+  field("seed", &Params::seed, "Seed for point_fraction sampling.");
+  field("threads", &Params::threads, "Worker threads (0: all cores).");
+  params.attr("_fields") = py::tuple(fields);
+  params.def("validate", &Params::validate, "Raises ValueError naming the first out-of-range value.");
+
+  m.def("preset", &preset, py::arg("name"), "The parameters of a Table 1 row.");
+  m.def(
+      "preset_names",
+      [] {
+        std::vector<std::string> names;
+        for (const char* const* name = preset_names(); *name; ++name) names.emplace_back(*name);
+        return names;
+      },
+      "The preset names, in Table 1 order.");
+}
+
+void bind_progress(py::module_& m) {
+  py::class_<Progress>(m, "Progress", "Progress and cancellation of one native run, shared across threads.")
+      .def(py::init<>())
+      .def_property_readonly("fraction", &Progress::fraction)
+      .def_property_readonly("phase", [](const Progress& p) { return phase_name(p.phase()); })
+      .def_property_readonly("cancelled", &Progress::cancelled)
+      .def("cancel", &Progress::cancel);
+}
+
+void bind_classes(py::module_& m) {
+  using Entry = std::pair<std::string, std::array<std::uint8_t, 3>>;
+  py::class_<ClassTable>(m, "ClassTable", "Semantic class id -> (name, colour).")
+      .def(py::init([](const std::map<int, Entry>& entries) {
+             std::map<int, ClassInfo> classes;
+             for (const auto& [id, entry] : entries) classes[id] = {entry.first, entry.second};
+             return ClassTable(std::move(classes));
+           }),
+           py::arg("classes"))
+      .def_static("asprs", &ClassTable::asprs)
+      .def_static("sum", &ClassTable::sum)
+      .def_static("named", &ClassTable::named, py::arg("name"))
+      .def(
+          "lookup",
+          [](const ClassTable& t, int id) {
+            const ClassInfo info = t.lookup(id);
+            return py::make_tuple(info.name, py::make_tuple(info.rgb[0], info.rgb[1], info.rgb[2]));
+          },
+          py::arg("id"))
+      .def("items", [](const ClassTable& t) {
+        py::list items;
+        for (const auto& [id, info] : t.classes())
+          items.append(py::make_tuple(id, info.name, py::make_tuple(info.rgb[0], info.rgb[1], info.rgb[2])));
+        return items;
+      });
+}
+
+py::dict stats_dict(const RunStats& s) {
+  py::dict d;
+  d["input_faces"] = s.input_faces;
+  d["faces_after_division"] = s.faces_after_division;
+  d["collapses"] = s.collapses;
+  d["rejected_collapses"] = s.rejected_collapses;
+  d["svm_fits"] = s.svm_fits;
+  d["direct_searches"] = s.direct_searches;
+  d["seconds_association"] = s.seconds_association;
+  d["seconds_division"] = s.seconds_division;
+  d["seconds_collapse"] = s.seconds_collapse;
+  d["seconds_labeling"] = s.seconds_labeling;
+  d["stop_reason"] = s.stop_reason;
+  return d;
+}
+
+py::dict metrics_dict(const Metrics& r) {
+  py::dict d;
+  d["mean_original_to_result"] = r.mean_original_to_result;
+  d["max_original_to_result"] = r.max_original_to_result;
+  d["mean_result_to_original"] = r.mean_result_to_original;
+  d["max_result_to_original"] = r.max_result_to_original;
+  d["mean_distance"] = r.mean_distance;
+  d["max_distance"] = r.max_distance;
+  d["wrong_point_percent"] = r.wrong_point_percent;
+  d["contour_length"] = r.contour_length;
+  d["vertices"] = r.vertices;
+  d["edges"] = r.edges;
+  d["faces"] = r.faces;
+  d["unknown_faces"] = r.unknown_faces;
+  d["non_manifold_edges"] = r.non_manifold_edges;
+  d["degenerate_faces"] = r.degenerate_faces;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "Native core of semcollapse; use the semcollapse package, not this module.";
+  m.attr("__version__") = SEMCOLLAPSE_VERSION;
+
+  py::register_exception_translator([](std::exception_ptr e) {
+    try {
+      if (e) std::rethrow_exception(e);
+    } catch (const InputError& error) {
+      PyErr_SetString(PyExc_ValueError, error.what());
+    }
+  });
+  py::register_exception<Cancelled>(m, "Cancelled").doc() =
+      "Raised by simplify() when its CancelToken was cancelled.";
+
+  bind_params(m);
+  bind_progress(m);
+  bind_classes(m);
+
+  m.def(
+      "simplify",
+      [](const Array<double>& vertices, const Array<int>& faces, const Array<double>& points,
+         const Array<int>& labels, const std::optional<Array<int>>& instances, const Params& params,
+         Progress& progress) {
+        const Mesh mesh = make_mesh(vertices, faces);
+        const PointCloud cloud = make_cloud(points, labels, instances);
+        Result result;
+        {
+          py::gil_scoped_release release;
+          result = simplify(mesh, cloud, params, &progress);
+        }
+        py::dict d = mesh_dict(result.mesh);
+        d["stats"] = stats_dict(result.stats);
+        return d;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("labels"), py::arg("instances"),
+      py::arg("params"), py::arg("progress"));
+
+  m.def(
+      "label_faces",
+      [](const Array<double>& vertices, const Array<int>& faces, const Array<double>& points,
+         const Array<int>& labels, double min_occupancy, int unknown) {
+        Mesh mesh = make_mesh(vertices, faces);
+        PointCloud cloud = make_cloud(points, labels);
+        std::vector<int> face_labels;
+        {
+          py::gil_scoped_release release;
+          // Around a local origin, as simplify() does: keeps national-grid coordinates precise.
+          const Vec3 origin = bounding_box_centre(mesh.vertices);
+          translate(mesh.vertices, -origin);
+          translate(cloud.points, -origin);
+          const std::vector<int> point_face = associate(TriangleIndex(mesh.vertices, mesh.faces), cloud.points);
+          face_labels = label_faces(mesh, point_face, cloud.labels, {min_occupancy, unknown});
+        }
+        return Array<int>(static_cast<py::ssize_t>(face_labels.size()), face_labels.data());
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("labels"), py::arg("min_occupancy"),
+      py::arg("unknown"));
+
+  m.def(
+      "evaluate",
+      [](const Array<double>& original_vertices, const Array<int>& original_faces, const Array<double>& points,
+         const Array<int>& labels, const Array<double>& result_vertices, const Array<int>& result_faces,
+         const Array<int>& result_face_labels, std::size_t samples, unsigned seed, int unknown) {
+        const Mesh original = make_mesh(original_vertices, original_faces);
+        const PointCloud cloud = make_cloud(points, labels);
+        const Mesh result = make_mesh(result_vertices, result_faces, result_face_labels);
+        Metrics metrics;
+        {
+          py::gil_scoped_release release;
+          metrics = evaluate(original, cloud, result, {samples, seed, unknown});
+        }
+        return metrics_dict(metrics);
+      },
+      py::arg("original_vertices"), py::arg("original_faces"), py::arg("points"), py::arg("labels"),
+      py::arg("result_vertices"), py::arg("result_faces"), py::arg("result_face_labels"), py::arg("samples"),
+      py::arg("seed"), py::arg("unknown"));
+
+  m.def(
+      "read_mesh",
+      [](const std::string& path) {
+        Mesh mesh;
+        {
+          py::gil_scoped_release release;
+          mesh = read_mesh(path);
+        }
+        return mesh_dict(mesh);
+      },
+      py::arg("path"));
+
+  m.def(
+      "read_points",
+      [](const std::string& path, const std::string& label_property, const std::string& instance_property) {
+        PointCloud cloud;
+        {
+          py::gil_scoped_release release;
+          cloud = read_points(path, {label_property, instance_property});
+        }
+        py::dict d;
+        d["points"] = from_points(cloud.points);
+        d["labels"] = Array<int>(static_cast<py::ssize_t>(cloud.labels.size()), cloud.labels.data());
+        d["instances"] = from_ints(cloud.instances);
+        d["label_property"] = cloud.label_property;
+        d["instance_property"] = cloud.instance_property;
+        return d;
+      },
+      py::arg("path"), py::arg("label_property"), py::arg("instance_property"));
+
+  m.def(
+      "write_mesh",
+      [](const std::string& path, const Array<double>& vertices, const Array<int>& faces,
+         const std::optional<Array<int>>& face_labels, const std::optional<Array<int>>& face_instances,
+         const ClassTable& classes, bool double_precision) {
+        Mesh mesh = make_mesh(vertices, faces, face_labels, face_instances);
+        mesh.double_precision = double_precision;
+        py::gil_scoped_release release;
+        write_mesh(path, mesh, classes);
+      },
+      py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("face_labels"), py::arg("face_instances"),
+      py::arg("classes"), py::arg("double_precision"));
+
+  m.def(
+      "write_points",
+      [](const std::string& path, const Array<double>& points, const Array<int>& labels,
+         const std::optional<Array<int>>& instances) {
+        const PointCloud cloud = make_cloud(points, labels, instances);
+        py::gil_scoped_release release;
+        write_points(path, cloud);
+      },
+      py::arg("path"), py::arg("points"), py::arg("labels"), py::arg("instances"));
+}

@@ -1,0 +1,45 @@
+"""semcollapse: dense mesh + labeled point cloud -> simplified, semantically labeled mesh.
+
+An implementation of "Semantic Edge Collapse" on numpy arrays::
+
+    import semcollapse as sc
+
+    mesh = sc.read_mesh("city_mesh.ply")
+    cloud = sc.read_points("city_points.ply")
+    result = sc.simplify(mesh.vertices, mesh.faces, cloud.points, cloud.labels, target_edges=5000,
+                         progress=lambda fraction, phase: print(f"{phase} {fraction:.0%}"))
+    sc.write_mesh("structured.ply", result.vertices, result.faces, result.face_labels,
+                  classes=sc.ClassTable.asprs())
+
+Long calls release the GIL. Bad input raises ValueError with a message naming the argument.
+"""
+
+from . import _core
+from ._analysis import Metrics, evaluate, label_faces
+from ._classes import ClassTable
+from ._io import Mesh, PointCloud, read_mesh, read_points, write_mesh, write_points
+from ._params import Params, preset_names
+from ._pipeline import CancelToken, Cancelled, Result, RunStats, simplify
+
+__version__: str = _core.__version__
+
+__all__ = [
+    "CancelToken",
+    "Cancelled",
+    "ClassTable",
+    "Mesh",
+    "Metrics",
+    "Params",
+    "PointCloud",
+    "Result",
+    "RunStats",
+    "__version__",
+    "evaluate",
+    "label_faces",
+    "preset_names",
+    "read_mesh",
+    "read_points",
+    "simplify",
+    "write_mesh",
+    "write_points",
+]

@@ -1,0 +1,85 @@
+"""Face labeling and the paper's evaluation metrics on arrays."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from . import _arrays, _core
+from ._records import Record
+
+
+@dataclass(frozen=True, repr=False)
+class Metrics(Record):
+    """The paper's evaluation (section 7, Table 1) plus mesh sanity counts.
+
+    Distances are in the unit of the coordinates.
+    """
+
+    mean_original_to_result: float
+    """Mean distance of every original vertex to the result surface."""
+    max_original_to_result: float
+    mean_result_to_original: float
+    """Mean distance of area-uniform result samples to the original surface."""
+    max_result_to_original: float
+    mean_distance: float
+    """Mean of the two means (Table 1 "mean distance")."""
+    max_distance: float
+    """Larger of the two maxima (Table 1 "max distance")."""
+    wrong_point_percent: float
+    """Share (%) of points whose nearest result face has another label."""
+    contour_length: float
+    """Total length of interior edges between faces of different labels."""
+    vertices: int
+    edges: int
+    faces: int
+    unknown_faces: int
+    non_manifold_edges: int
+    """Edges shared by more than two faces."""
+    degenerate_faces: int
+    """Faces of (near) zero area."""
+
+
+def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, min_occupancy: float = 0.1,
+                unknown: int = -1) -> np.ndarray:
+    """(M,) int32 label of each face by majority vote of the points nearest to it.
+
+    A face holding fewer than min_occupancy times the points its area leads to
+    expect is ``unknown``; a face too small to expect a single point takes the label
+    of the labeled neighbour sharing most edge length with it (paper, section 7).
+    Ties go to the smallest label.
+    """
+    vertices = _arrays.coordinates("vertices", vertices)
+    faces = _arrays.faces("faces", faces, len(vertices))
+    points = _arrays.coordinates("points", points)
+    labels = _arrays.per_item("labels", labels, len(points), "point")
+    min_occupancy = _arrays.real("min_occupancy", min_occupancy)
+    if min_occupancy < 0:
+        raise ValueError(f"min_occupancy: expected a value >= 0, got {min_occupancy}")
+    unknown = _arrays.integer("unknown", unknown, -2**31)
+    return _core.label_faces(vertices, faces, points, labels, min_occupancy, unknown)
+
+
+def evaluate(original_vertices: Any, original_faces: Any, points: Any, labels: Any, result_vertices: Any,
+             result_faces: Any, result_face_labels: Any, *, samples: int = 0, seed: int = 1,
+             unknown: int = -1) -> Metrics:
+    """Compares a simplified labeled mesh with the original mesh and the labeled points.
+
+    All coordinates share one frame. samples is the number of area-uniform samples
+    of the result surface (0: as many as original vertices), drawn with seed; faces
+    labeled ``unknown`` count as wrong for their points.
+    """
+    original_vertices = _arrays.coordinates("original_vertices", original_vertices)
+    original_faces = _arrays.faces("original_faces", original_faces, len(original_vertices))
+    points = _arrays.coordinates("points", points)
+    labels = _arrays.per_item("labels", labels, len(points), "point")
+    result_vertices = _arrays.coordinates("result_vertices", result_vertices)
+    result_faces = _arrays.faces("result_faces", result_faces, len(result_vertices))
+    result_face_labels = _arrays.per_item("result_face_labels", result_face_labels, len(result_faces), "face")
+    samples = _arrays.integer("samples", samples, 0)
+    seed = _arrays.integer("seed", seed, 0, 2**32 - 1)
+    unknown = _arrays.integer("unknown", unknown, -2**31)
+    return Metrics(**_core.evaluate(original_vertices, original_faces, points, labels, result_vertices,
+                                    result_faces, result_face_labels, samples, seed, unknown))

@@ -1,0 +1,126 @@
+"""ClassTable: semantic class id -> name and display colour."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from collections.abc import Mapping
+from typing import Any, Sequence, Tuple, Union
+
+from . import _core
+
+RGB = Tuple[int, int, int]
+Color = Union[Sequence[int], str]
+"""[r, g, b] with integers 0-255, or "#rrggbb"."""
+
+_HEX = re.compile(r"#[0-9a-fA-F]{6}")
+_KEYS = {"id", "name", "color"}
+_INT32_MAX = 2**31 - 1
+
+
+def _id(where: str, value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or not -_INT32_MAX - 1 <= value <= _INT32_MAX:
+        raise ValueError(f"{where}: id must be a 32-bit integer, got {value!r}")
+    return value
+
+
+def _name(where: str, value: Any) -> str:
+    if not isinstance(value, str) or not value:
+        raise ValueError(f"{where}: name must be a non-empty string, got {value!r}")
+    return value
+
+
+def _color(where: str, value: Any) -> RGB:
+    if isinstance(value, str) and _HEX.fullmatch(value):
+        return (int(value[1:3], 16), int(value[3:5], 16), int(value[5:7], 16))
+    if (isinstance(value, (list, tuple)) and len(value) == 3
+            and all(isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= 255 for c in value)):
+        return (value[0], value[1], value[2])
+    raise ValueError(f"{where}: color must be [r, g, b] with integers 0-255 or \"#rrggbb\", got {value!r}")
+
+
+class ClassTable:
+    """Semantic class id -> (name, (r, g, b)), for writing coloured meshes and showing legends.
+
+    Build one from a mapping ``{id: (name, color)}`` or use a standard table:
+    asprs(), sum(), generic(), named(name) or from_json(path). lookup() of an id the
+    table lacks gives a generated name ("class 7") and a stable distinct colour.
+    """
+
+    __slots__ = ("_native",)
+
+    def __init__(self, classes: Mapping[int, tuple[str, Color]] | None = None) -> None:
+        entries = {}
+        for key, (name, color) in (classes or {}).items():
+            where = f"class {key!r}"
+            entries[_id(where, key)] = (_name(where, name), _color(where, color))
+        self._native = _core.ClassTable(entries)
+
+    @classmethod
+    def _wrap(cls, native: _core.ClassTable) -> ClassTable:
+        table = cls.__new__(cls)
+        table._native = native
+        return table
+
+    @classmethod
+    def asprs(cls) -> ClassTable:
+        """The ASPRS LAS 1.4 standard classes (2 ground, 6 building, ...)."""
+        return cls._wrap(_core.ClassTable.asprs())
+
+    @classmethod
+    def sum(cls) -> ClassTable:
+        """The SUM Helsinki semantic urban mesh classes."""
+        return cls._wrap(_core.ClassTable.sum())
+
+    @classmethod
+    def generic(cls) -> ClassTable:
+        """No names: every id gets a generated name and colour."""
+        return cls.named("generic")
+
+    @classmethod
+    def named(cls, name: str) -> ClassTable:
+        """"asprs", "sum" or "generic"; ValueError for another name."""
+        return cls._wrap(_core.ClassTable.named(name))
+
+    @classmethod
+    def from_json(cls, path: str | os.PathLike[str]) -> ClassTable:
+        """Reads a JSON list of {"id": int, "name": str, "color": [r, g, b] or "#rrggbb"}.
+
+        Raises OSError when the file cannot be read and ValueError, naming the file and
+        the entry, for anything else wrong (syntax, missing or unknown keys, duplicate ids).
+        """
+        path = os.fspath(path)
+        with open(path, encoding="utf-8") as file:
+            try:
+                document = json.load(file)
+            except json.JSONDecodeError as error:
+                raise ValueError(f"{path}: not valid JSON ({error})") from None
+        if not isinstance(document, list):
+            raise ValueError(f"{path}: expected a JSON list of classes, got {type(document).__name__}")
+        entries: dict[int, tuple[str, RGB]] = {}
+        for index, entry in enumerate(document):
+            where = f"{path}: entry {index}"
+            if not isinstance(entry, dict):
+                raise ValueError(f"{where}: expected an object with id, name and color, got {entry!r}")
+            missing, unknown = _KEYS - set(entry), set(entry) - _KEYS
+            if missing:
+                raise ValueError(f"{where}: missing {', '.join(sorted(missing))}")
+            if unknown:
+                raise ValueError(f"{where}: unknown key {', '.join(sorted(unknown))} (expected id, name, color)")
+            class_id = _id(where, entry["id"])
+            if class_id in entries:
+                raise ValueError(f"{where}: id {class_id} appears twice")
+            entries[class_id] = (_name(where, entry["name"]), _color(where, entry["color"]))
+        return cls._wrap(_core.ClassTable(entries))
+
+    def lookup(self, id: int) -> tuple[str, RGB]:
+        """(name, (r, g, b)) of a class id."""
+        return self._native.lookup(id)
+
+    def items(self) -> list[tuple[int, str, RGB]]:
+        """(id, name, (r, g, b)) of every class the table names, by increasing id."""
+        return self._native.items()
+
+    def __repr__(self) -> str:
+        return f"ClassTable({len(self.items())} classes)"

@@ -1,0 +1,89 @@
+# Types of the native module; the public API (semcollapse/*.py) is annotated inline.
+# Arrays arrive checked by the package: C-contiguous float64 (n, 3) and int32.
+from typing import Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+_Float = npt.NDArray[np.float64]
+_Int = npt.NDArray[np.int32]
+_Boundaries = Literal["label", "instance", "both"]
+
+class Cancelled(Exception): ...
+
+class Params:
+    _fields: tuple[str, ...]
+    lambda1: float
+    lambda2: float
+    lambda3: float
+    lambda4: float
+    lambda5: float
+    lambda6: float
+    lambda7: float
+    alpha: float
+    beta: float
+    gamma: float
+    delta: float
+    svm_c: float
+    svm_max_error: float
+    edge_point_neighbours: int
+    max_fold_angle: float
+    division_angle: float
+    max_division_rounds: int
+    use_point_cloud: bool
+    segmentation_placement: bool
+    direct_search: bool
+    initial_division: bool
+    edge_points: bool
+    point_fraction: float
+    boundaries: _Boundaries
+    min_occupancy: float
+    unknown_label: int
+    target_edges: int
+    target_ratio: float
+    max_cost: float
+    seed: int
+    threads: int
+    def __init__(self) -> None: ...
+    def validate(self) -> None: ...
+
+def preset(name: str) -> Params: ...
+def preset_names() -> list[str]: ...
+
+class Progress:
+    def __init__(self) -> None: ...
+    @property
+    def fraction(self) -> float: ...
+    @property
+    def phase(self) -> str: ...
+    @property
+    def cancelled(self) -> bool: ...
+    def cancel(self) -> None: ...
+
+_RGB = tuple[int, int, int]
+
+class ClassTable:
+    def __init__(self, classes: dict[int, tuple[str, _RGB]]) -> None: ...
+    @staticmethod
+    def asprs() -> ClassTable: ...
+    @staticmethod
+    def sum() -> ClassTable: ...
+    @staticmethod
+    def named(name: str) -> ClassTable: ...
+    def lookup(self, id: int) -> tuple[str, _RGB]: ...
+    def items(self) -> list[tuple[int, str, _RGB]]: ...
+
+def simplify(vertices: _Float, faces: _Int, points: _Float, labels: _Int, instances: _Int | None,
+             params: Params, progress: Progress) -> dict[str, Any]: ...
+def label_faces(vertices: _Float, faces: _Int, points: _Float, labels: _Int, min_occupancy: float,
+                unknown: int) -> _Int: ...
+def evaluate(original_vertices: _Float, original_faces: _Int, points: _Float, labels: _Int,
+             result_vertices: _Float, result_faces: _Int, result_face_labels: _Int, samples: int, seed: int,
+             unknown: int) -> dict[str, Any]: ...
+def read_mesh(path: str) -> dict[str, Any]: ...
+def read_points(path: str, label_property: str, instance_property: str) -> dict[str, Any]: ...
+def write_mesh(path: str, vertices: _Float, faces: _Int, face_labels: _Int | None, face_instances: _Int | None,
+               classes: ClassTable, double_precision: bool) -> None: ...
+def write_points(path: str, points: _Float, labels: _Int, instances: _Int | None) -> None: ...

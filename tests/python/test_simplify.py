@@ -1,0 +1,184 @@
+import subprocess
+import threading
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+import semcollapse as sc
+
+FAST = sc.Params(threads=1)  # small inputs: sparing thread start-ups on a busy machine
+TILE_EDGES = 400
+
+
+def run(scene, **kwargs):
+    return sc.simplify(scene.vertices, scene.faces, scene.points, scene.labels, instances=scene.instances, **kwargs)
+
+
+def edge_count(faces):
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    return len(np.unique(edges, axis=0))
+
+
+def test_result_and_stats(plane):
+    result = run(plane, target_edges=60, params=FAST)
+    assert result.vertices.dtype == np.float64 and result.vertices.shape[1] == 3
+    assert result.faces.dtype == np.int32 and result.faces.min() >= 0 and result.faces.max() < len(result.vertices)
+    assert result.face_labels.dtype == np.int32 and result.face_labels.shape == (len(result.faces),)
+    assert set(result.face_labels.tolist()) == {1, 2}
+    assert result.face_instances is None
+    assert edge_count(result.faces) <= 60
+
+    stats = result.stats
+    assert isinstance(stats, sc.RunStats)
+    assert stats.input_faces == 512 and stats.faces_after_division >= 512
+    assert stats.collapses > 0 and stats.stop_reason == "target edges"
+    assert set(stats.as_dict()) == {
+        "input_faces", "faces_after_division", "collapses", "rejected_collapses", "svm_fits", "direct_searches",
+        "seconds_association", "seconds_division", "seconds_collapse", "seconds_labeling", "stop_reason"}
+    assert all(stats.as_dict()[f"seconds_{phase}"] >= 0 for phase in ("association", "division", "collapse", "labeling"))
+
+
+def test_face_labels_are_the_majority_of_the_points(plane):
+    result = run(plane, target_edges=60, params=FAST)
+    np.testing.assert_array_equal(result.face_labels,
+                                  sc.label_faces(result.vertices, result.faces, plane.points, plane.labels))
+
+
+def test_instances_label_faces_too(plane):
+    instances = np.where(plane.points[:, 1] < 0.5, 10, 20) + plane.labels
+    result = sc.simplify(plane.vertices, plane.faces, plane.points, plane.labels, instances=instances,
+                         target_edges=80, params=sc.Params(threads=1, boundaries="both"))
+    assert set(result.face_instances.tolist()) <= {11, 12, 21, 22, -1}
+    assert len(set(result.face_instances.tolist()) - {-1}) == 4
+
+
+def test_target_ratio(plane):
+    result = run(plane, target_ratio=0.25, params=FAST)
+    assert len(result.faces) <= 0.25 * 512 and result.stats.stop_reason == "target ratio"
+
+
+def test_inputs_are_left_untouched(plane):
+    copies = [a.copy() for a in (plane.vertices, plane.faces, plane.points, plane.labels)]
+    run(plane, target_edges=60, params=FAST)
+    for original, copy in zip((plane.vertices, plane.faces, plane.points, plane.labels), copies):
+        np.testing.assert_array_equal(original, copy)
+
+
+def test_round_trip_matches_the_cli(tile_paths, cli, tmp_path):
+    """The CLI and the package simplify the same files into the same structured mesh."""
+    out = tmp_path / "structured.ply"
+    cli_run = subprocess.run([str(cli), "simplify", str(tile_paths[0]), str(tile_paths[1]), "-o", str(out),
+                              "--edges", str(TILE_EDGES), "--threads", "1", "--no-metrics", "--quiet"],
+                             capture_output=True, text=True, timeout=600)
+    assert cli_run.returncode == 0, cli_run.stderr
+    written = sc.read_mesh(out)
+
+    mesh, cloud = sc.read_mesh(tile_paths[0]), sc.read_points(tile_paths[1])
+    result = sc.simplify(mesh.vertices, mesh.faces, cloud.points, cloud.labels, instances=cloud.instances,
+                         target_edges=TILE_EDGES, params=FAST)
+    assert written.double_precision  # the input stores doubles: no rounding on the way
+    np.testing.assert_array_equal(written.vertices, result.vertices)
+    np.testing.assert_array_equal(written.faces, result.faces)
+    np.testing.assert_array_equal(written.face_labels, result.face_labels)
+    np.testing.assert_array_equal(written.face_instances, result.face_instances)
+    assert edge_count(result.faces) <= TILE_EDGES
+
+
+@dataclass
+class Observed:
+    result: sc.Result
+    calls: list  # (fraction, phase, thread id, time)
+    ticks: list  # times a pure-Python thread ran during the run
+    start: float
+    end: float
+
+
+@pytest.fixture(scope="module")
+def observed(tile):
+    """One run of the tile with a progress callback, while another Python thread ticks."""
+    calls, ticks, stop = [], [], threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.002)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    start = time.perf_counter()
+    try:
+        result = run(tile, target_edges=TILE_EDGES, params=FAST,
+                     progress=lambda f, p: calls.append((f, p, threading.get_ident(), time.perf_counter())))
+    finally:
+        end = time.perf_counter()
+        stop.set()
+        ticker.join()
+    return Observed(result, calls, ticks, start, end)
+
+
+def test_progress_is_reported_from_the_calling_thread(observed):
+    fractions = [f for f, *_ in observed.calls]
+    assert len(observed.calls) >= 3
+    assert all(0 <= f <= 1 for f in fractions)
+    assert fractions == sorted(fractions), "fractions must not decrease"
+    assert observed.calls[-1][:2] == (1.0, "done")
+    assert {phase for _, phase, *_ in observed.calls} >= {"collapse", "done"}
+    assert {thread for *_, thread, _ in observed.calls} == {threading.get_ident()}
+    # Bounded rate: about 20 calls a second at most, whatever the run's length.
+    assert len(observed.calls) <= 25 * (observed.end - observed.start) + 2
+
+
+def test_gil_is_released_during_the_run(observed):
+    duration = observed.end - observed.start
+    assert duration > 0.5, "the run is too short to tell"
+    ticks = [observed.start] + [t for t in observed.ticks if observed.start < t < observed.end] + [observed.end]
+    assert max(np.diff(ticks)) < 0.25, "another Python thread was held up during the run"
+
+
+def test_progress_callback_error_stops_the_run(plane):
+    def fail(fraction, phase):
+        raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        run(plane, target_edges=60, params=FAST, progress=fail)
+
+
+def test_cancel_from_another_thread(tile):
+    token, entered = sc.CancelToken(), threading.Event()
+    cancelled_at = []
+
+    def watch(fraction, phase):
+        if phase == "collapse":
+            entered.set()
+
+    def cancel_in_collapse():
+        entered.wait(600)
+        cancelled_at.append(time.perf_counter())
+        token.cancel()
+
+    canceller = threading.Thread(target=cancel_in_collapse)
+    canceller.start()
+    copies = [a.copy() for a in (tile.vertices, tile.faces, tile.points, tile.labels)]
+    try:
+        with pytest.raises(sc.Cancelled):
+            run(tile, target_edges=TILE_EDGES, params=FAST, progress=watch, cancel=token)
+        stopped_at = time.perf_counter()
+    finally:
+        entered.set()
+        canceller.join()
+    assert token.cancelled
+    assert stopped_at - cancelled_at[0] < 0.5
+    for original, copy in zip((tile.vertices, tile.faces, tile.points, tile.labels), copies):
+        np.testing.assert_array_equal(original, copy)
+
+
+def test_cancelled_token_raises_at_once(plane):
+    token = sc.CancelToken()
+    token.cancel()
+    start = time.perf_counter()
+    with pytest.raises(sc.Cancelled):
+        run(plane, target_edges=60, params=FAST, cancel=token)
+    assert time.perf_counter() - start < 0.5
+    assert issubclass(sc.Cancelled, Exception)
