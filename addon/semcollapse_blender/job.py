@@ -1,0 +1,155 @@
+"""One simplification: inputs read from the scene, the native run, the result applied once.
+
+Reading and applying touch bpy and happen on the main thread; run() touches only numpy
+arrays and may go to a worker thread. Nothing in the scene changes before finish().
+"""
+
+import threading
+import traceback
+
+import numpy as np
+
+from . import scene_io, settings
+from . import semcollapse as sc
+
+
+class InputError(Exception):
+    """A problem with the scene or the settings, reported to the user as is."""
+
+
+def _pick(scene, prop, test, what, unfit):
+    """The object for settings.<prop>, or InputError; unfit tells why a picked object fails test."""
+    obj = getattr(scene.semcollapse, prop)
+    if obj is None:
+        candidates = [o for o in scene.objects if test(o)]
+        if len(candidates) != 1:
+            found = f"{len(candidates)} candidates" if candidates else "none"
+            raise InputError(f"Pick the {what} in the Semantic panel: the scene has {found}")
+        return candidates[0]
+    if obj.type != 'MESH':
+        raise InputError(f"'{obj.name}' is a {obj.type.lower()} object, not a {what}")
+    if not test(obj):
+        raise InputError(f"'{obj.name}' {unfit}")
+    return obj
+
+
+def _overlap(a, b):
+    """Whether the bounding boxes of point sets a and b overlap, give or take 5 % of a's diagonal."""
+    low, high = a.min(axis=0), a.max(axis=0)
+    margin = 0.05 * np.linalg.norm(high - low)
+    return bool(np.all(low - margin <= b.max(axis=0)) and np.all(b.min(axis=0) <= high + margin))
+
+
+class Job:
+    """Create with the context (raises InputError), run() or start(), then finish()."""
+
+    def __init__(self, context):
+        scene = context.scene
+        config = scene.semcollapse
+        mesh_obj = _pick(scene, "mesh_object", settings.is_surface, "mesh", "has no faces to simplify")
+        cloud_obj = _pick(scene, "points_object", settings.is_cloud, "point cloud",
+                          "is not a point cloud: that is a mesh with vertices only, and at least one")
+        label, instance = settings.attributes(scene)
+        if label is None:
+            raise InputError(f"Point cloud '{cloud_obj.name}' has no INT or FLOAT point attribute to read labels "
+                             "from (File > Import > Labeled Point Cloud creates one)")
+        if not (config.target_edges or config.target_ratio or config.max_cost):
+            raise InputError("Set a target: edges, ratio or max cost")
+        try:
+            self.params = settings.params_from(config)
+            self.params.validate()
+            self.classes = settings.class_table(config)
+        except (ValueError, OSError) as error:
+            raise InputError(str(error)) from None
+
+        self.mesh_name = mesh_obj.name
+        self.vertices = scene_io.world_vertices(mesh_obj)
+        self.faces, polygons = scene_io.triangles(mesh_obj.data)
+        self.split_polygons = int(np.count_nonzero(np.bincount(polygons) > 1))
+        self.points = scene_io.world_vertices(cloud_obj)
+        self.labels = scene_io.int_values(cloud_obj.data, label)
+        self.instances = scene_io.int_values(cloud_obj.data, instance) if instance else None
+        if not _overlap(self.vertices, self.points):
+            raise InputError(f"Point cloud '{cloud_obj.name}' does not overlap mesh '{mesh_obj.name}' (their "
+                             "bounding boxes are apart): check the objects' locations and scales")
+
+        self.token = sc.CancelToken()
+        self.cancelled = False
+        self.thread = None
+        self.phase, self.fraction = "starting", 0.0
+        self.result = self.metrics = self.error = None
+        self._echo, self._printed = False, None
+
+    def run(self, echo=False):
+        """The native work, on any thread: sets result and metrics, or error, or nothing once cancelled.
+
+        echo prints progress lines (for background runs, where nothing else shows progress)."""
+        self._echo = echo
+        try:
+            self.result = sc.simplify(self.vertices, self.faces, self.points, self.labels,
+                                      instances=self.instances, params=self.params, progress=self._progress,
+                                      cancel=self.token)
+            if self.cancelled:
+                return
+            self._progress(1.0, "evaluating")
+            r = self.result
+            self.metrics = sc.evaluate(self.vertices, self.faces, self.points, self.labels,
+                                       r.vertices, r.faces, r.face_labels,
+                                       seed=self.params.seed, unknown=self.params.unknown_label)
+        except sc.Cancelled:
+            pass
+        except (ValueError, TypeError) as error:
+            self.error = str(error)
+        except Exception as error:  # a worker must hand every failure to finish(), not just die
+            traceback.print_exc()
+            self.error = f"semcollapse failed: {type(error).__name__}: {error}"
+
+    def _progress(self, fraction, phase):
+        self.fraction, self.phase = fraction, phase
+        step = (phase, int(fraction * 10))
+        if self._echo and step != self._printed:
+            self._printed = step
+            print(f"semcollapse: {phase} {fraction:.0%}", flush=True)
+
+    def start(self):
+        self.thread = threading.Thread(target=self.run, name="semcollapse job", daemon=True)
+        self.thread.start()
+
+    @property
+    def running(self):
+        return self.thread is not None and self.thread.is_alive()
+
+    def cancel(self):
+        """Stops the run (within about 100 ms) and makes sure finish() applies nothing."""
+        self.cancelled = True
+        self.token.cancel()
+
+    def finish(self, context, report):
+        """The end of every run (modal, synchronous, batch): applies the result or reports why not.
+
+        report is an operator's self.report; returns the operator's result set."""
+        mesh_obj = context.blend_data.objects.get(self.mesh_name)
+        if self.cancelled:
+            report({'WARNING'}, "Simplification cancelled: the scene is unchanged")
+            return {'CANCELLED'}
+        if self.error or mesh_obj is None:
+            report({'ERROR'}, self.error or f"Mesh '{self.mesh_name}' was removed during the simplification")
+            return {'CANCELLED'}
+        obj = self._apply(context, mesh_obj)
+        split = f", {self.split_polygons} quads/n-gons triangulated" if self.split_polygons else ""
+        report({'INFO'}, f"'{obj.name}': {len(self.result.faces)} faces from {len(self.faces)}{split} "
+                         f"(stop: {self.result.stats.stop_reason}), "
+                         f"{self.metrics.wrong_point_percent:.3f} % wrong points")
+        return {'FINISHED'}
+
+    def _apply(self, context, mesh_obj):
+        """The structured mesh as a new object beside the original, which is kept but hidden."""
+        r = self.result
+        collection = (mesh_obj.users_collection or (context.scene.collection,))[0]
+        obj = scene_io.new_object(collection, f"{mesh_obj.name} structured", r.vertices, r.faces)
+        scene_io.label_faces(obj.data, r.face_labels, r.face_instances, self.classes)
+        mesh_obj.hide_render = True
+        if context.view_layer.objects.get(mesh_obj.name):
+            mesh_obj.hide_set(True)
+        scene_io.select_only(context, obj)
+        return obj

@@ -1,0 +1,91 @@
+"""numpy arrays <-> Blender meshes: world coordinates, triangles, attributes and class materials.
+
+Blender stores coordinates in single precision, which at georeferenced positions (x ~ 650000)
+is worse than a metre. Objects made here therefore keep small local coordinates around a
+whole-unit location, exact in single precision below 2**24; computations add the two in double.
+"""
+
+import bpy
+import numpy as np
+
+LABEL_ATTRIBUTE = "semantic_label"
+INSTANCE_ATTRIBUTE = "instance_id"
+
+
+def world_vertices(obj):
+    """(N, 3) float64 vertex positions of a mesh object in world space."""
+    co = np.empty(len(obj.data.vertices) * 3, np.float32)
+    obj.data.vertices.foreach_get("co", co)
+    matrix = np.array(obj.matrix_world, dtype=np.float64)
+    return co.reshape(-1, 3) @ matrix[:3, :3].T + matrix[:3, 3]
+
+
+def triangles(mesh):
+    """(T, 3) int32 triangles of the mesh (quads and n-gons split) and (T,) the polygon of each."""
+    mesh.calc_loop_triangles()
+    tris = np.empty(len(mesh.loop_triangles) * 3, np.int32)
+    mesh.loop_triangles.foreach_get("vertices", tris)
+    polygons = np.empty(len(mesh.loop_triangles), np.int32)
+    mesh.loop_triangles.foreach_get("polygon_index", polygons)
+    return tris.reshape(-1, 3), polygons
+
+
+def int_values(mesh, name):
+    """An INT or FLOAT attribute as int32 (floats rounded to the nearest integer)."""
+    attribute = mesh.attributes[name]
+    values = np.empty(len(attribute.data), np.int32 if attribute.data_type == 'INT' else np.float32)
+    attribute.data.foreach_get("value", values)
+    return np.rint(values).astype(np.int32)
+
+
+def set_int_attribute(mesh, name, domain, values):
+    mesh.attributes.new(name, 'INT', domain).data.foreach_set("value", np.asarray(values, np.int32))
+
+
+def new_object(collection, name, vertices, faces=None):
+    """A new mesh object with world-space vertices (float64) and optional triangles, linked to collection."""
+    origin = np.round((vertices.min(axis=0) + vertices.max(axis=0)) / 2) if len(vertices) else np.zeros(3)
+    mesh = bpy.data.meshes.new(name)
+    mesh.from_pydata((vertices - origin).tolist(), [], [] if faces is None else faces.tolist())
+    obj = bpy.data.objects.new(name, mesh)
+    obj.location = origin
+    collection.objects.link(obj)
+    return obj
+
+
+def _linear(channel):
+    """An sRGB 0-255 channel in Blender's scene-linear colour space."""
+    c = channel / 255
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def class_material(name, rgb):
+    """The material named after a class, made with the class colour when missing.
+
+    An existing material of that name is reused untouched, so classes keep one material each
+    (and glTF material names stay class names) across runs and user edits.
+    """
+    material = bpy.data.materials.get(name)
+    if material is None:
+        material = bpy.data.materials.new(name)
+        material.diffuse_color = (*map(_linear, rgb), 1.0)
+    return material
+
+
+def label_faces(mesh, labels, instances, classes):
+    """Face attributes semantic_label (and instance_id), one material per class present and each
+    polygon's material_index. labels and instances have one value per polygon."""
+    set_int_attribute(mesh, LABEL_ATTRIBUTE, 'FACE', labels)
+    if instances is not None:
+        set_int_attribute(mesh, INSTANCE_ATTRIBUTE, 'FACE', instances)
+    present, slots = np.unique(labels, return_inverse=True)
+    for label in present:
+        mesh.materials.append(class_material(*classes.lookup(int(label))))
+    mesh.polygons.foreach_set("material_index", slots.astype(np.int32))
+
+
+def select_only(context, obj):
+    for other in context.selected_objects:
+        other.select_set(False)
+    obj.select_set(True)
+    context.view_layer.objects.active = obj

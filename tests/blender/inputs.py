@@ -1,0 +1,60 @@
+"""Small input files for the add-on tests, written without the library, and a GLB reader."""
+
+import json
+import struct
+from pathlib import Path
+
+import numpy as np
+
+
+def grid(cells=20, points=4000, offset=(0.0, 0.0, 0.0)):
+    """A bumpy triangulated 10 x 10 grid and a labeled cloud on it (labels 2 and 6, instances 0 and 1)."""
+    u = np.linspace(-5, 5, cells + 1)
+    x, y = np.meshgrid(u, u)
+    vertices = np.column_stack([x.ravel(), y.ravel(), 0.3 * np.sin(x.ravel()) * np.cos(0.7 * y.ravel())])
+    i, j = np.meshgrid(np.arange(cells), np.arange(cells))
+    a = (j * (cells + 1) + i).ravel()
+    faces = np.concatenate([np.column_stack([a, a + 1, a + cells + 2]), np.column_stack([a, a + cells + 2, a + cells + 1])])
+    rng = np.random.default_rng(7)
+    xy = rng.uniform(-5, 5, (points, 2))
+    xyz = np.column_stack([xy, 0.3 * np.sin(xy[:, 0]) * np.cos(0.7 * xy[:, 1])])
+    labels = np.where(xy[:, 0] > 0.8 * np.sin(xy[:, 1]), 6, 2)
+    return vertices + offset, faces, xyz + offset, labels, (labels == 6).astype(int)
+
+
+def write_ply_mesh(path, vertices, faces):
+    header = (f"ply\nformat ascii 1.0\nelement vertex {len(vertices)}\nproperty double x\nproperty double y\n"
+              f"property double z\nelement face {len(faces)}\nproperty list uchar int vertex_indices\nend_header\n")
+    rows = [" ".join(map(repr, v)) for v in vertices.tolist()] + [f"3 {a} {b} {c}" for a, b, c in faces.tolist()]
+    path.write_text(header + "\n".join(rows) + "\n")
+
+
+def write_ply_points(path, points, labels, instances):
+    header = (f"ply\nformat ascii 1.0\nelement vertex {len(points)}\nproperty double x\nproperty double y\n"
+              "property double z\nproperty int label\nproperty int instance\nend_header\n")
+    rows = [f"{x!r} {y!r} {z!r} {l} {i}" for (x, y, z), l, i in zip(points.tolist(), labels, instances)]
+    path.write_text(header + "\n".join(rows) + "\n")
+
+
+def write_las(path, points, classification, scale=0.001):
+    """LAS 1.2, point format 0 (classification in the low 5 bits of byte 15)."""
+    offset = np.floor(points.min(axis=0))
+    xyz = np.rint((points - offset) / scale).astype(np.int32)
+    low, high = points.min(axis=0), points.max(axis=0)
+    header = struct.pack(
+        "<4sHHIHH8sBB32s32sHHHIIBHI5I12d", b"LASF", 0, 0, 0, 0, 0, b"\0" * 8, 1, 2, b"semcollapse test",
+        b"conftest.py", 1, 2024, 227, 227, 0, 0, 20, len(points), len(points), 0, 0, 0, 0,
+        scale, scale, scale, *offset, high[0], low[0], high[1], low[1], high[2], low[2])
+    records = b"".join(struct.pack("<iiiHBBbBH", *p, 0, 0x09, c & 0x1F, 0, 0, 0)
+                       for p, c in zip(xyz.tolist(), classification.tolist()))
+    path.write_bytes(header + records)
+
+
+def read_glb_json(path):
+    """The JSON chunk of a binary glTF file."""
+    data = Path(path).read_bytes()
+    magic, version, length = struct.unpack_from("<4sII", data)
+    assert magic == b"glTF" and version == 2 and length == len(data)
+    chunk_length, chunk_type = struct.unpack_from("<I4s", data, 12)
+    assert chunk_type == b"JSON"
+    return json.loads(data[20:20 + chunk_length])

@@ -1,0 +1,70 @@
+"""examples/batch_convert.py: outputs, exit codes and the exported glTF."""
+
+import numpy as np
+import pytest
+
+from inputs import grid, read_glb_json, write_ply_mesh, write_ply_points
+
+
+@pytest.fixture
+def inputs(tmp_path):
+    """A small labeled grid as mesh.ply + points.ply."""
+    vertices, faces, points, labels, instances = grid()
+    write_ply_mesh(tmp_path / "mesh.ply", vertices, faces)
+    write_ply_points(tmp_path / "points.ply", points, labels, instances)
+    return tmp_path / "mesh.ply", tmp_path / "points.ply"
+
+
+def test_batch_glb(blender, inputs, tmp_path, sc):
+    mesh, points = inputs
+    out = tmp_path / "out.glb"
+    proc = blender.batch("--mesh", mesh, "--points", points, "--edges", 150, "--out", out)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "semcollapse: collapse" in proc.stdout and f"Wrote {out}" in proc.stdout
+
+    gltf = read_glb_json(out)
+    assert len(gltf["meshes"]) == 1  # the structured mesh only, not the hidden input nor the cloud
+    primitives = gltf["meshes"][0]["primitives"]
+    names = [gltf["materials"][p["material"]]["name"] for p in primitives]
+    table = sc.ClassTable.asprs()
+    assert sorted(names) == sorted(table.lookup(label)[0] for label in (2, 6))  # one primitive per class
+    for primitive in primitives:
+        assert {"POSITION", "_SEMANTIC_LABEL", "_INSTANCE_ID"} <= set(primitive["attributes"])
+
+
+@pytest.mark.parametrize("extension", [".ply", ".blend"])
+def test_batch_other_outputs(blender, inputs, tmp_path, sc, extension):
+    mesh, points = inputs
+    out = tmp_path / f"out{extension}"
+    proc = blender.batch("--mesh", mesh, "--points", points, "--ratio", 0.3, "--preset", "without_direct_search",
+                         "--classes", "sum", "--out", out)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    if extension == ".blend":
+        assert out.read_bytes().startswith(b"BLENDER")
+        return
+    result = sc.read_mesh(out)
+    assert 0 < len(result.faces) <= 0.3 * len(grid()[1]) + 2
+    assert set(np.unique(result.face_labels)) <= {2, 6, -1}
+    assert result.face_instances is not None and result.double_precision
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["--mesh", "{dir}/missing.ply", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.glb"], "no such file"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--edges", "many", "--out", "{dir}/o.glb"], "invalid int value"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100"], "--out"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--out", "{dir}/o.glb"], "give a target"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.obj"], "--out must end in"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.glb", "--preset", "fast"],
+     "unknown preset 'fast'"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.glb", "--classes", "x"],
+     "--classes must be"),
+    # Read fine, rejected by the operator: a point cloud is not a mesh with faces.
+    (["--mesh", "{points}", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.glb"], "Error: "),
+])
+def test_batch_failures(blender, inputs, tmp_path, arguments, message):
+    mesh, points = inputs
+    proc = blender.batch(*(a.format(dir=tmp_path, mesh=mesh, points=points) for a in arguments))
+    assert proc.returncode == 1, proc.stdout[-3000:] + proc.stderr[-3000:]
+    errors = [line for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("Error: ")]
+    assert len(errors) == 1 and message in errors[0], errors
+    assert not (tmp_path / "o.glb").exists()
