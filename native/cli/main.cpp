@@ -478,18 +478,17 @@ const char* const kSimplifyUsage =
 
 void print_summary(const sc::Mesh& input, const sc::Result& result, const std::string& output, double seconds) {
   const sc::RunStats& s = result.stats;
-  std::cout << std::fixed << std::setprecision(2)
-            << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n"
+  char times[160];
+  std::snprintf(times, sizeof times, "association %.2f, division %.2f, collapse %.2f, labeling %.2f, total %.2f",
+                s.seconds_association, s.seconds_division, s.seconds_collapse, s.seconds_labeling, seconds);
+  std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n"
             << "division:  " << s.faces_after_division << " faces\n"
             << "output:    " << result.mesh.faces.size() << " faces, " << sc::count_edges(result.mesh) << " edges -> "
             << output << "\n"
             << "collapses: " << s.collapses << " (" << s.rejected_collapses << " rejected), " << s.svm_fits
             << " SVM fits, " << s.direct_searches << " direct searches\n"
             << "stopped:   " << s.stop_reason << "\n"
-            << "time (s):  association " << s.seconds_association << ", division " << s.seconds_division
-            << ", collapse " << s.seconds_collapse << ", labeling " << s.seconds_labeling << ", total " << seconds
-            << "\n"
-            << std::defaultfloat;
+            << "time (s):  " << times << "\n";
 }
 
 int simplify(const std::vector<std::string>& argv) {

@@ -11,7 +11,7 @@ import pytest
 
 from cli_support import EXAMPLE_MESH, EXAMPLE_POINTS, grid_points, las_bytes, read_ply
 
-EDGES = 3000  # a tenth of the example's edges
+EDGES = 6000  # a fifth of the example's edges: a real simplification, in a minute or two
 METRIC_KEYS = {
     "mean_original_to_result", "max_original_to_result", "mean_result_to_original", "max_result_to_original",
     "mean_distance", "max_distance", "wrong_point_percent", "contour_length", "vertices", "edges", "faces",
