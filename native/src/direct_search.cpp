@@ -1,0 +1,206 @@
+#include "semcollapse/direct_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace semcollapse {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Distance from p to the counter-clockwise triangle abc, 0 inside. Outside, the
+// nearest point lies on a side p is beyond.
+double triangle_distance(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
+  const Vec2* corners[3] = {&a, &b, &c};
+  double best = std::numeric_limits<double>::infinity();
+  bool inside = true;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2& s = *corners[i];
+    const Vec2& t = *corners[(i + 1) % 3];
+    if (cross(t - s, p - s) < 0) {
+      inside = false;
+      best = std::min(best, segment_distance(p, s, t));
+    }
+  }
+  return inside ? 0.0 : best;
+}
+
+// Search parameters, relative to the local scale (the mean link edge length).
+constexpr double kMembershipWidth = 0.1;  // M(p, f) falls from 1 to 0 over this distance outside f
+constexpr double kMinHeight = 1e-3;       // a new face lower than this over its link edge is degenerate
+constexpr double kGridSpacing = 1.0 / 3;  // coarse grid: 7 x 7 nodes covering +-1 scale
+constexpr int kGridHalfSize = 3;
+constexpr double kFinalStep = 1e-4;       // the cross-pattern search stops below this step
+constexpr int kEdgeLevels = 7;            // start points tried along the edge: t = odd / 2^(level+1)
+constexpr int kMaxMoves = 1000;           // safety bound on the cross-pattern moves
+
+/// The problem in the tangent plane: 2-D link, points and compact labels, with
+/// the scratch the impurity needs, so that evaluating a candidate allocates nothing.
+class Search {
+ public:
+  Search(const DirectSearchProblem& problem, const Vec3& origin, const Vec3& u, const Vec3& w, double scale)
+      : origin_(origin), u_(u), w_(w), scale_(scale) {
+    link_.reserve(problem.link.size());
+    for (const auto& side : problem.link) link_.push_back({project(side[0]), project(side[1])});
+    points_.reserve(problem.points.size());
+    for (const Vec3& p : problem.points) points_.push_back(project(p));
+    labels_.reserve(problem.labels.size());
+    for (int label : problem.labels) labels_.push_back(label_index(label));
+    weights_.resize(link_.size() * distinct_.size());
+  }
+
+  Vec2 project(const Vec3& x) const { return {(x - origin_).dot(u_), (x - origin_).dot(w_)}; }
+  Vec3 lift(const Vec2& v) const { return origin_ + v.x() * u_ + v.y() * w_; }
+  double scale() const { return scale_; }
+
+  /// No new face (v, a, b) inverted or degenerate: v stands clearly to the left of every a -> b.
+  bool viable(const Vec2& v) const {
+    for (const auto& [a, b] : link_)
+      if (cross(a - v, b - v) <= kMinHeight * scale_ * (b - a).norm()) return false;
+    return true;
+  }
+
+  /// Share of the membership that goes to faces whose (membership-weighted) majority
+  /// label is not the point's own.
+  double impurity(const Vec2& v) {
+    const std::size_t n_labels = distinct_.size();
+    std::fill(weights_.begin(), weights_.end(), 0.0);
+    const double width = kMembershipWidth * scale_;
+    for (std::size_t f = 0; f < link_.size(); ++f) {
+      const Vec2& a = link_[f][0];
+      const Vec2& b = link_[f][1];
+      const Vec2 lo = (v.cwiseMin(a).cwiseMin(b).array() - width).matrix();
+      const Vec2 hi = (v.cwiseMax(a).cwiseMax(b).array() + width).matrix();
+      double* face_weights = &weights_[f * n_labels];
+      for (std::size_t i = 0; i < points_.size(); ++i) {
+        const Vec2& p = points_[i];
+        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+        const double membership = 1 - triangle_distance(p, v, a, b) / width;
+        if (membership > 0) face_weights[labels_[i]] += membership;
+      }
+    }
+    double total = 0, mixed = 0;
+    for (std::size_t f = 0; f < link_.size(); ++f) {
+      const double* face_weights = &weights_[f * n_labels];
+      double face_total = 0, majority = 0;
+      for (std::size_t l = 0; l < n_labels; ++l) {
+        face_total += face_weights[l];
+        majority = std::max(majority, face_weights[l]);
+      }
+      total += face_total;
+      mixed += face_total - majority;
+    }
+    return total > 0 ? mixed / total : 0.0;
+  }
+
+ private:
+  int label_index(int label) {
+    const auto it = std::find(distinct_.begin(), distinct_.end(), label);
+    if (it != distinct_.end()) return static_cast<int>(it - distinct_.begin());
+    distinct_.push_back(label);
+    return static_cast<int>(distinct_.size()) - 1;
+  }
+
+  Vec3 origin_, u_, w_;
+  double scale_;
+  std::vector<std::array<Vec2, 2>> link_;
+  std::vector<Vec2> points_;
+  std::vector<int> labels_;    // index into distinct_
+  std::vector<int> distinct_;  // the labels present
+  std::vector<double> weights_;  // membership per (new face, label)
+};
+
+struct Candidate {
+  Vec2 position;
+  double impurity;
+};
+
+// The first viable point along the edge: the midpoint, then ever finer dyadic points.
+bool find_start(const Search& search, const Vec2& e0, const Vec2& e1, Vec2& start) {
+  for (int level = 0; level < kEdgeLevels; ++level) {
+    const int count = 1 << level;
+    for (int j = 0; j < count; ++j) {
+      const double t = (2.0 * j + 1) / (2.0 * count);
+      start = e0 + t * (e1 - e0);
+      if (search.viable(start)) return true;
+    }
+  }
+  return false;
+}
+
+// Takes `position` as the best candidate when it is viable and less impure.
+void try_move(Search& search, const Vec2& position, Candidate& best) {
+  if (!search.viable(position)) return;
+  const double impurity = search.impurity(position);
+  if (impurity < best.impurity) best = {position, impurity};
+}
+
+Candidate grid_search(Search& search, const Vec2& start) {
+  Candidate best{start, search.impurity(start)};
+  const double spacing = kGridSpacing * search.scale();
+  for (int i = -kGridHalfSize; i <= kGridHalfSize; ++i)
+    for (int j = -kGridHalfSize; j <= kGridHalfSize; ++j)
+      if (i != 0 || j != 0) try_move(search, start + spacing * Vec2(i, j), best);
+  return best;
+}
+
+// Compass search: move to the best improving of the four cross neighbours, else halve the step.
+Candidate cross_search(Search& search, Candidate best) {
+  double step = 0.5 * kGridSpacing * search.scale();
+  const double final_step = kFinalStep * search.scale();
+  for (int moves = 0; step >= final_step && moves < kMaxMoves; ++moves) {
+    const Vec2 centre = best.position;
+    for (const Vec2& direction : {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)})
+      try_move(search, centre + step * direction, best);
+    if (best.position == centre) step *= 0.5;
+  }
+  return best;
+}
+
+double mean_link_length(const DirectSearchProblem& problem) {
+  double sum = 0;
+  for (const auto& side : problem.link) sum += (side[1] - side[0]).norm();
+  return sum / static_cast<double>(problem.link.size());
+}
+
+}  // namespace
+
+DirectSearchResult direct_search(const DirectSearchProblem& problem) {
+  DirectSearchResult result;
+  const double normal_norm = problem.normal.norm();
+  if (problem.link.empty() || !(normal_norm > 0) || problem.points.size() != problem.labels.size())
+    return result;
+  const double scale = mean_link_length(problem);
+  if (!(scale > 0)) return result;
+
+  // Tangent frame (u, w, n), right-handed, so counter-clockwise seen from n is counter-clockwise in 2-D.
+  const Vec3 n = problem.normal / normal_norm;
+  const Vec3 edge = problem.v1 - problem.v0;
+  const Vec3 along = edge - edge.dot(n) * n;
+  const Vec3 u = along.norm() > 1e-12 * scale ? Vec3(along.normalized()) : Vec3(n.unitOrthogonal());
+  const Vec3 w = n.cross(u);
+  Search search(problem, 0.5 * (problem.v0 + problem.v1), u, w, scale);
+
+  Vec2 start;
+  if (!find_start(search, search.project(problem.v0), search.project(problem.v1), start)) return result;
+  const Candidate best = cross_search(search, grid_search(search, start));
+
+  result.found = true;
+  result.best = search.lift(best.position);
+  result.impurity = best.impurity;
+  result.planes[0] = {u, u.dot(result.best)};
+  result.planes[1] = {w, w.dot(result.best)};
+  return result;
+}
+
+}  // namespace semcollapse

@@ -1,0 +1,150 @@
+#include "semcollapse/svm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include <libsvm/svm.h>
+
+namespace semcollapse {
+namespace {
+
+// libsvm prints its progress to stdout through one process-wide hook.
+void silence_libsvm() {
+  static std::once_flag once;
+  std::call_once(once, [] { svm_set_print_string_function([](const char*) {}); });
+}
+
+struct ModelDeleter {
+  void operator()(svm_model* model) const { svm_free_and_destroy_model(&model); }
+};
+using ModelPtr = std::unique_ptr<svm_model, ModelDeleter>;
+
+// Points in the unit frame the solver sees: centred at their mean, scaled by their RMS radius.
+struct Frame {
+  Vec3 centre = Vec3::Zero();
+  double scale = 0;
+  Vec3 to_local(const Vec3& x) const { return (x - centre) / scale; }
+};
+
+Frame unit_frame(const std::vector<Vec3>& points) {
+  Frame frame;
+  for (const Vec3& p : points) frame.centre += p;
+  frame.centre /= static_cast<double>(points.size());
+  double sum_sq = 0;
+  for (const Vec3& p : points) sum_sq += (p - frame.centre).squaredNorm();
+  frame.scale = std::sqrt(sum_sq / static_cast<double>(points.size()));
+  return frame;
+}
+
+// libsvm's work grows about as n^2 and, on labels that are not separable, with C.
+// Callers pass 10-300 points; a larger set is thinned to this many, evenly and
+// deterministically within each side, in proportion but keeping at least a tenth
+// of the training set (or all) for the smaller side.
+constexpr std::size_t kMaxTrainingPoints = 300;
+
+void take_evenly(const std::vector<std::size_t>& from, std::size_t count, std::vector<std::size_t>& out) {
+  for (std::size_t i = 0; i < count; ++i) out.push_back(from[i * from.size() / count]);
+}
+
+std::vector<std::size_t> training_indices(const std::vector<char>& positive) {
+  std::vector<std::size_t> sides[2];
+  for (std::size_t i = 0; i < positive.size(); ++i) sides[positive[i] != 0].push_back(i);
+  const std::size_t minor = sides[0].size() < sides[1].size() ? 0 : 1;
+  const std::size_t proportional = kMaxTrainingPoints * sides[minor].size() / positive.size();
+  const std::size_t minor_count = std::min(sides[minor].size(), std::max(proportional, kMaxTrainingPoints / 10));
+  const std::size_t major_count = std::min(sides[1 - minor].size(), kMaxTrainingPoints - minor_count);
+  std::vector<std::size_t> indices;
+  indices.reserve(minor_count + major_count);
+  take_evenly(sides[minor], minor_count, indices);
+  take_evenly(sides[1 - minor], major_count, indices);
+  return indices;
+}
+
+// C is applied in the unit frame, so that a plane does not depend on the mesh's unit
+// (the paper's C = 1e5 in metres is 0.1 on a millimetre star, 1e5 on a metre one). It is
+// capped there: measured on 50-1000 noisy points, C above ~10 leaves the in-plane
+// direction unchanged to a degree, while the solver's time grows with C (to seconds per
+// call at 1e4, libsvm's iteration limit beyond) and the plane tilts out of the surface,
+// wedging mislabeled points through the cloud's thin normal direction.
+constexpr double kMaxUnitFrameC = 10;
+
+// The decision w.x - rho > 0 for the positive side, in the unit frame; w = 0 on failure.
+struct UnitPlane {
+  Vec3 w = Vec3::Zero();
+  double rho = 0;
+};
+
+UnitPlane train(const std::vector<Vec3>& points, const std::vector<char>& positive, const Frame& frame,
+                double c) {
+  const std::vector<std::size_t> indices = training_indices(positive);
+  const std::size_t l = indices.size();
+  std::vector<svm_node> nodes(4 * l);
+  std::vector<svm_node*> rows(l);
+  std::vector<double> targets(l);
+  for (std::size_t i = 0; i < l; ++i) {
+    const Vec3 x = frame.to_local(points[indices[i]]);
+    svm_node* row = &nodes[4 * i];
+    row[0] = {1, x.x()};
+    row[1] = {2, x.y()};
+    row[2] = {3, x.z()};
+    row[3] = {-1, 0};
+    rows[i] = row;
+    targets[i] = positive[indices[i]] ? 1 : -1;
+  }
+  svm_problem problem{static_cast<int>(l), targets.data(), rows.data()};
+
+  svm_parameter param{};
+  param.svm_type = C_SVC;
+  param.kernel_type = LINEAR;
+  param.cache_size = 1;  // MB: the kernel is a 3-D dot product, cheaper to recompute than to cache
+  param.eps = 1e-3;
+  param.C = std::min(c, kMaxUnitFrameC);
+  param.shrinking = 1;
+  if (svm_check_parameter(&problem, &param)) return {};
+
+  ModelPtr model(svm_train(&problem, &param));  // references `nodes`: freed before them
+  if (!model || model->nr_class != 2) return {};
+  UnitPlane plane;
+  for (int i = 0; i < model->l; ++i) {
+    const svm_node* sv = model->SV[i];
+    plane.w += model->sv_coef[0][i] * Vec3(sv[0].value, sv[1].value, sv[2].value);
+  }
+  plane.rho = model->rho[0];
+  if (model->label[0] != 1) {  // libsvm's decision is positive for its first label
+    plane.w = -plane.w;
+    plane.rho = -plane.rho;
+  }
+  return plane;
+}
+
+}  // namespace
+
+PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector<char>& positive, double c) {
+  if (points.size() != positive.size())
+    throw std::invalid_argument("fit_separating_plane: one flag per point expected");
+  PlaneFit fit;
+  const auto n_positive = std::count_if(positive.begin(), positive.end(), [](char p) { return p != 0; });
+  if (n_positive == 0 || n_positive == static_cast<long>(points.size())) return fit;
+  const Frame frame = unit_frame(points);
+  if (!(frame.scale > 0)) return fit;
+
+  silence_libsvm();
+  const UnitPlane unit = train(points, positive, frame, c);
+  const double w_norm = unit.w.norm();
+  if (!(w_norm > 0)) return fit;
+
+  // w.(x - centre)/scale - rho > 0  <=>  n.x - (n.centre + rho*scale/|w|) > 0
+  fit.plane.normal = unit.w / w_norm;
+  fit.plane.offset = fit.plane.normal.dot(frame.centre) + unit.rho * frame.scale / w_norm;
+  fit.valid = true;
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if ((fit.plane.signed_distance(points[i]) > 0) != (positive[i] != 0)) ++wrong;
+  fit.error_fraction = static_cast<double>(wrong) / static_cast<double>(points.size());
+  return fit;
+}
+
+}  // namespace semcollapse

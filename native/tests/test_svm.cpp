@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "semcollapse/svm.hpp"
+
+using namespace semcollapse;
+
+namespace {
+
+struct Labeled {
+  std::vector<Vec3> points;
+  std::vector<char> positive;
+};
+
+const Vec3 kTrueNormal = Vec3(1, 2, -0.5).normalized();
+constexpr double kTrueOffset = 0.2;
+
+/// Points in the unit cube, positive above the true plane; none within `gap` of it;
+/// a share `flip` of the labels flipped.
+Labeled sample(int count, double gap, double flip, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1), coin(0, 1);
+  Labeled set;
+  while (static_cast<int>(set.points.size()) < count) {
+    const Vec3 p(unit(random), unit(random), unit(random));
+    const double d = kTrueNormal.dot(p) - kTrueOffset;
+    if (std::abs(d) < gap) continue;
+    set.points.push_back(p);
+    set.positive.push_back((d > 0) != (coin(random) < flip));
+  }
+  return set;
+}
+
+double angle_degrees(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
+}
+
+Labeled transformed(Labeled set, double scale, const Vec3& shift) {
+  for (Vec3& p : set.points) p = scale * p + shift;
+  return set;
+}
+
+}  // namespace
+
+TEST(Svm, SeparableSetGivesTheTruePlaneAndNoError) {
+  const Labeled set = sample(200, 0.05, 0, 1);
+  const PlaneFit fit = fit_separating_plane(set.points, set.positive, 1e5);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_EQ(fit.error_fraction, 0);
+  EXPECT_LT(angle_degrees(fit.plane.normal, kTrueNormal), 3);
+  EXPECT_NEAR(fit.plane.normal.norm(), 1, 1e-12);
+  EXPECT_NEAR(fit.plane.offset, kTrueOffset, 0.03);
+  for (std::size_t i = 0; i < set.points.size(); ++i)
+    EXPECT_EQ(fit.plane.signed_distance(set.points[i]) > 0, set.positive[i] != 0);
+}
+
+TEST(Svm, NoisyLabelsGiveTheirShareOfErrorAndAClosePlane) {
+  const Labeled set = sample(300, 0, 0.05, 2);
+  const PlaneFit fit = fit_separating_plane(set.points, set.positive, 1e5);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_GT(fit.error_fraction, 0.02);
+  EXPECT_LT(fit.error_fraction, 0.09);
+  EXPECT_LT(angle_degrees(fit.plane.normal, kTrueNormal), 6);
+}
+
+TEST(Svm, LargeSetIsThinnedAndStillFitsAllPoints) {
+  const Labeled set = sample(3000, 0, 0.05, 3);
+  const PlaneFit fit = fit_separating_plane(set.points, set.positive, 1e5);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_LT(fit.error_fraction, 0.09);
+  EXPECT_LT(angle_degrees(fit.plane.normal, kTrueNormal), 6);
+}
+
+TEST(Svm, PlaneDoesNotDependOnOffsetOrUnit) {
+  // Same plane up to the solver's tolerance (eps 1e-3): rounding at the offset
+  // perturbs the centred coordinates by 1e-9 of the cloud, which may change libsvm's path.
+  const Labeled set = sample(200, 0, 0.05, 4);
+  const PlaneFit fit = fit_separating_plane(set.points, set.positive, 1e5);
+  const Vec3 shift(650000, 6.9e6, 120);
+  for (const double scale : {1.0, 1e-3}) {
+    const Labeled moved = transformed(set, scale, shift);
+    const PlaneFit moved_fit = fit_separating_plane(moved.points, moved.positive, 1e5);
+    ASSERT_TRUE(moved_fit.valid);
+    EXPECT_LT(angle_degrees(moved_fit.plane.normal, fit.plane.normal), 0.05) << scale;
+    EXPECT_NEAR((moved_fit.plane.offset - moved_fit.plane.normal.dot(shift)) / scale, fit.plane.offset, 1e-3)
+        << scale;
+    EXPECT_NEAR(moved_fit.error_fraction, fit.error_fraction, 0.011) << scale;
+  }
+}
+
+TEST(Svm, OneSidedSetIsInvalid) {
+  const Labeled set = sample(20, 0, 0, 5);
+  EXPECT_FALSE(fit_separating_plane(set.points, std::vector<char>(20, 1), 1e5).valid);
+  EXPECT_FALSE(fit_separating_plane(set.points, std::vector<char>(20, 0), 1e5).valid);
+  EXPECT_FALSE(fit_separating_plane({Vec3(1, 1, 1), Vec3(1, 1, 1)}, {1, 0}, 1e5).valid);
+  EXPECT_THROW(fit_separating_plane(set.points, {1, 0}, 1e5), std::invalid_argument);
+}
+
+TEST(Svm, ConcurrentFitsMatchSerialOnes) {
+  std::vector<Labeled> sets;
+  for (unsigned seed = 0; seed < 16; ++seed) sets.push_back(sample(100, 0, 0.05, 10 + seed));
+  std::vector<PlaneFit> serial, parallel(sets.size());
+  for (const Labeled& set : sets) serial.push_back(fit_separating_plane(set.points, set.positive, 1e5));
+#pragma omp parallel for
+  for (int i = 0; i < static_cast<int>(sets.size()); ++i)
+    parallel[i] = fit_separating_plane(sets[i].points, sets[i].positive, 1e5);
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    EXPECT_EQ(parallel[i].plane.normal, serial[i].plane.normal);
+    EXPECT_EQ(parallel[i].plane.offset, serial[i].plane.offset);
+  }
+}
