@@ -19,14 +19,25 @@ using OpenMesh::HalfedgeHandle;
 using OpenMesh::VertexHandle;
 
 // A cut closer than this share of an edge to one of its ends goes through that
-// vertex instead: splitting there would leave a sliver in the face and in its
-// neighbour. The cut then joins that vertex to the other cut point, which one
-// split makes an edge; a cut left joining two vertices (or lying along an edge)
-// divides nothing, and the face is split at its midpoints instead.
-constexpr double kSnapFraction = 0.05;
+// vertex instead. A split at a share t of an edge leaves, in the neighbour whose
+// apex it is joined to, an angle of about t radians (t = 0.05: 3 degrees; here
+// 6), and would leave a sliver in the face itself; the cost is that the points
+// between the plane and the snapped cut (at most this share of the face) go to
+// the wrong side and wait for the next round. The snapped cut then joins that
+// vertex to the other cut point, which one split makes an edge; a cut left
+// joining two vertices (or lying along an edge) divides nothing, and the face
+// is split at its midpoints instead.
+constexpr double kSnapFraction = 0.1;
 // Faces below this share of the initial mean face area are no longer split: labels
 // mixed at that scale are noise (and max_rounds alone would allow 4^rounds pieces).
 constexpr double kMinAreaFraction = 1e-4;
+
+double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto angle = [](const Vec3& at, const Vec3& p, const Vec3& q) {
+    return std::atan2((p - at).cross(q - at).norm(), (p - at).dot(q - at));
+  };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
 
 /// One edge split of a division: the face's halfedge on that edge and the new vertex.
 struct Split {
@@ -66,11 +77,12 @@ class Divider {
     const VertexHandle first = split_edge(edges[0], plan.splits[0].at);
     for (int i = 1; i < plan.count; ++i) split_edge(edges[i], plan.splits[i].at);
     // The first split joined its vertex to the opposite corner, the next two joined
-    // theirs to it: flipping that diagonal gives the paper's layout (the midpoint
-    // joined to both cut points; for three midpoints, the usual 1-to-4 split).
+    // theirs to it. Flipping that diagonal of the convex quad it lies in joins the
+    // other two new vertices instead: the paper's layout (for three midpoints, the
+    // regular 1-to-4 split), taken unless it makes the smallest angle smaller.
     if (plan.count == 3) {
       const EdgeHandle diagonal = mesh_.edge_handle(mesh_.find_halfedge(first, opposite));
-      if (mesh_.is_flip_ok(diagonal)) flip_edge(diagonal);
+      if (mesh_.is_flip_ok(diagonal) && !flip_worsens(diagonal)) flip_edge(diagonal);
     }
   }
 
@@ -82,6 +94,16 @@ class Divider {
     int i = 0;
     for (VertexHandle v : mesh_.fv_range(face)) result[i++] = position(v);
     return result;
+  }
+
+  /// The flip of `edge` makes the smallest angle of its two faces smaller.
+  bool flip_worsens(EdgeHandle edge) const {
+    const HalfedgeHandle h = mesh_.halfedge_handle(edge, 0);
+    const Vec3 a = position(mesh_.from_vertex_handle(h)), b = position(mesh_.to_vertex_handle(h));
+    const Vec3 c = position(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h)));
+    const Vec3 d = position(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(mesh_.opposite_halfedge_handle(h))));
+    return std::min(smallest_angle(a, d, c), smallest_angle(b, c, d)) <
+           std::min(smallest_angle(a, b, c), smallest_angle(b, a, d));
   }
 
   double area(FaceHandle face) const {
