@@ -131,3 +131,12 @@ def test_ratio_and_las_points(semcollapse, small_inputs, tmp_path):
     summary(run.stdout, r"labels from property '[Cc]lassification'")
     summary(run.stdout, r"^stopped: +target ratio$")
     assert len(read_ply(out)["face"]) <= 100  # half of the 200 input faces
+
+
+def test_explicit_options_override_the_preset(semcollapse, small_inputs, tmp_path):
+    def svm_fits(*options):
+        run = semcollapse("simplify", *small_inputs, "-o", tmp_path / "r.ply", "--ratio", "0.5", *options)
+        assert run.returncode == 0, run.stderr
+        return int(summary(run.stdout, r"(\d+) SVM fits")[1])
+    assert svm_fits("--preset", "complete") > 0
+    assert svm_fits("--no-point-cloud", "--preset", "complete") == 0  # wherever --preset appears
