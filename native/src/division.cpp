@@ -61,7 +61,7 @@ class Divider {
   }
 
   /// Mixed labels on a face large enough to split.
-  bool splittable(FaceHandle face) const { return mixed(face) && area(face) >= min_area_; }
+  bool splittable(FaceHandle face) const { return mixed(face) && area(face) > min_area_; }
 
   bool mixed(FaceHandle face) const {
     const std::vector<int>& ids = mesh_.property(face_points_, face);

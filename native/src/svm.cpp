@@ -11,7 +11,7 @@
 namespace semcollapse {
 namespace {
 
-// libsvm prints its progress to stdout through one process-wide hook.
+// libsvm prints its progress through one process-wide hook.
 void silence_libsvm() {
   static std::once_flag once;
   std::call_once(once, [] { svm_set_print_string_function([](const char*) {}); });
@@ -63,12 +63,14 @@ std::vector<std::size_t> training_indices(const std::vector<char>& positive) {
   return indices;
 }
 
-// C is applied in the unit frame, so that a plane does not depend on the mesh's unit
-// (the paper's C = 1e5 in metres is 0.1 on a millimetre star, 1e5 on a metre one). It is
-// capped there: measured on 50-1000 noisy points, C above ~10 leaves the in-plane
-// direction unchanged to a degree, while the solver's time grows with C (to seconds per
-// call at 1e4, libsvm's iteration limit beyond) and the plane tilts out of the surface,
-// wedging mislabeled points through the cloud's thin normal direction.
+// C applies in the unit frame, so that a plane does not depend on the mesh's unit
+// (a C given in world units acts there as C * scale^2: the paper's 1e5 would be 0.1
+// on a millimetre star and 1e5 on a metre one), and is capped there. Measured on
+// 50-1000 points with 5% flipped labels, C above ~10 leaves the in-plane direction
+// unchanged to a degree, while the solver's time grows with C (0.3 s per call on 200
+// points at 1e4; at 1e5, libsvm's 10^7-iteration limit, whose warning goes straight
+// to stderr) and the plane tilts out of the surface, wedging mislabeled points
+// through the cloud's thin normal direction.
 constexpr double kMaxUnitFrameC = 10;
 
 // The decision w.x - rho > 0 for the positive side, in the unit frame; w = 0 on failure.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -109,6 +110,8 @@ TEST(DirectSearch, NoViablePlacementIsNotFound) {
   EXPECT_FALSE(direct_search(problem).found);
   problem.link.clear();
   EXPECT_FALSE(direct_search(problem).found);
+  problem.labels.pop_back();
+  EXPECT_THROW(direct_search(problem), std::invalid_argument);
 }
 
 TEST(DirectSearch, StartsAlongTheEdgeWhenTheMidpointIsNotViable) {
