@@ -128,6 +128,7 @@ class Engine {
 
     if (progress_) progress_->set(Phase::Costs, 0);
     version_.assign(m_.n_edges(), 0);
+    dirty_.assign(m_.n_edges(), 0);
     std::vector<int> all;
     for (auto e : m_.edges())
       if (!m_.status(e).deleted()) all.push_back(e.idx());
@@ -152,6 +153,12 @@ class Engine {
       const QueueEntry top = queue_.top();
       queue_.pop();
       if (top.version != version_[top.edge] || m_.status(m_.edge_handle(top.edge)).deleted()) continue;
+      if (dirty_[top.edge]) {  // its star changed since it was costed: cost it again
+        dirty_[top.edge] = 0;
+        single_[0] = top.edge;
+        evaluate_and_push(single_);
+        continue;
+      }
       if (top.cost > params_.max_cost) {
         stats.stop_reason = "max cost";
         break;
@@ -170,9 +177,17 @@ class Engine {
       affected.clear();
       ++stamp_;
       edge_stamp_.resize(m_.n_edges(), 0);
+      // Queued edges are costed again lazily, when they reach the top; the
+      // others (illegal until now) at once, as the change may have freed them.
       auto touch = [&](VertexHandle u) {
-        for (auto e : m_.ve_range(u))
-          if (edge_stamp_[e.idx()] != stamp_) edge_stamp_[e.idx()] = stamp_, affected.push_back(e.idx());
+        for (auto e : m_.ve_range(u)) {
+          if (edge_stamp_[e.idx()] == stamp_) continue;
+          edge_stamp_[e.idx()] = stamp_;
+          if (candidates_[e.idx()].legal && u != kept)
+            dirty_[e.idx()] = 1;
+          else
+            affected.push_back(e.idx());
+        }
       };
       touch(kept);
       for (auto u : m_.vv_range(kept)) touch(u);
@@ -198,6 +213,10 @@ class Engine {
 
   void init_point_state() {
     const auto& points = *cloud_.points;
+    double area = 0;
+    for (auto f : m_.faces())
+      if (!m_.status(f).deleted()) area += m_.calc_face_area(f);
+    rule_ = {area > 0 ? points.size() / area : 0, params_.min_occupancy};
     point_sq_.assign(points.size(), 0);
     face_label_.assign(m_.n_faces(), kNoLabel);
     face_mislabeled_.assign(m_.n_faces(), 0);
@@ -215,11 +234,11 @@ class Engine {
     thread_local std::vector<int> labels;
     labels.clear();
     for (int p : m_.property(face_points_, f)) labels.push_back((*cloud_.labels)[p]);
-    const int label = majority_label(labels.data(), labels.size());
-    int wrong = 0;
-    for (int l : labels) wrong += l != label;
+    Vec3 c[3];
+    corners(f, c);
+    const int label = rule_.label(labels.data(), labels.size(), triangle_area(c[0], c[1], c[2]));
     face_label_[f.idx()] = label;
-    face_mislabeled_[f.idx()] = wrong;
+    face_mislabeled_[f.idx()] = LabelRule::mislabeled(labels.data(), labels.size(), label);
   }
 
   void corners(FaceHandle f, Vec3 c[3]) const {
@@ -350,7 +369,7 @@ class Engine {
     s.labels.clear();
     for (FaceHandle f : s.faces) {
       const int l = face_label_[f.idx()];
-      if (l != kNoLabel && !contains(s.labels, l)) s.labels.push_back(l);
+      if (l != kNoLabel && l != kUnknown && !contains(s.labels, l)) s.labels.push_back(l);
     }
     if (s.labels.size() < 2 || params_.lambda6 == 0) return;
     if (!fit_label_planes(s) && params_.direct_search) search_placement(s);
@@ -475,7 +494,7 @@ class Engine {
         if (a != kNoLabel && b != kNoLabel && a != b) before.contour += m_.calc_edge_length(he);
       }
     }
-    const StarState after = s.costs.evaluate(v, s.new_faces, s.points, *cloud_.points, *cloud_.labels);
+    const StarState after = s.costs.evaluate(v, s.new_faces, s.points, *cloud_.points, *cloud_.labels, rule_);
     return params_.alpha * (after.sq_distance - before.sq_distance) +
            params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour);
   }
@@ -484,30 +503,22 @@ class Engine {
 
   VertexHandle apply(const Candidate& c) {
     Scratch& s = scratch_[0];
-    if (with_points_) gather_star(c.halfedge, s);  // the points to hand over
+    if (with_points_) {  // where the star's points go, computed on the star before it changes
+      gather_star(c.halfedge, s);
+      s.costs.evaluate(c.position, s.new_faces, s.points, *cloud_.points, *cloud_.labels, rule_);
+    }
     const VertexHandle kept = m_.to_vertex_handle(c.halfedge);
     m_.collapse(c.halfedge);
     m_.set_point(kept, to_openmesh(c.position));
     if (!with_points_) return kept;
 
+    // The surviving faces keep their handles: new face k is s.survivors[k].
     for (FaceHandle f : s.faces) m_.property(face_points_, f).clear();
-    thread_local std::vector<FaceHandle> around;
-    around.clear();
-    for (auto f : m_.vf_range(kept)) around.push_back(f);
-    const auto& points = *cloud_.points;
-    for (int p : s.points) {
-      double best = INFINITY;
-      FaceHandle best_face;
-      for (FaceHandle f : around) {
-        Vec3 t[3];
-        corners(f, t);
-        const double d = point_triangle_sq_distance(points[p], t[0], t[1], t[2]);
-        if (d < best) best = d, best_face = f;
-      }
-      m_.property(face_points_, best_face).push_back(p);
-      point_sq_[p] = best;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      m_.property(face_points_, s.survivors[s.costs.assignment()[i]]).push_back(s.points[i]);
+      point_sq_[s.points[i]] = s.costs.sq_distances()[i];
     }
-    for (FaceHandle f : around) update_face_label(f);
+    for (FaceHandle f : s.survivors) update_face_label(f);
     return kept;
   }
 
@@ -521,6 +532,7 @@ class Engine {
   const int threads_;
   double min_normal2_ = 0;
 
+  LabelRule rule_;
   std::vector<double> point_sq_;     ///< squared distance of each point to its face
   std::vector<int> face_label_;      ///< majority label of each face, kNoLabel when empty
   std::vector<int> face_mislabeled_;
@@ -528,6 +540,8 @@ class Engine {
   std::vector<Scratch> scratch_;
   std::vector<Candidate> candidates_;
   std::vector<std::uint32_t> version_;
+  std::vector<char> dirty_;
+  std::vector<int> single_ = std::vector<int>(1);
   std::vector<std::uint32_t> edge_stamp_;
   std::uint32_t stamp_ = 0;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;

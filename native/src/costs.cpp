@@ -21,21 +21,50 @@ int majority_label(const int* labels, std::size_t count) {
   return best;
 }
 
+int LabelRule::label(const int* labels, std::size_t count, double area) const {
+  const double expected = density * area;
+  if (count == 0 && expected < 1) return kNoLabel;
+  if (count == 0 || count < min_occupancy * expected) return kUnknown;
+  return majority_label(labels, count);
+}
+
+int LabelRule::mislabeled(const int* labels, std::size_t count, int label) {
+  int wrong = 0;
+  for (std::size_t i = 0; i < count; ++i) wrong += labels[i] != label;
+  return wrong;
+}
+
 StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                              const std::vector<Vec3>& points, const std::vector<int>& labels) {
+                              const std::vector<Vec3>& points, const std::vector<int>& labels,
+                              const LabelRule& rule) {
   StarState state;
   const std::size_t n = point_ids.size();
   assignment_.resize(n);
   sq_.resize(n);
+  // Bounding spheres of the faces skip most exact point-triangle distances.
+  bounds_.resize(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Vec3 centre = (v + faces[f].b + faces[f].c) / 3;
+    const double r2 = std::max({(v - centre).squaredNorm(), (faces[f].b - centre).squaredNorm(),
+                                (faces[f].c - centre).squaredNorm()});
+    bounds_[f] = {centre, std::sqrt(r2)};
+  }
+  gaps_.resize(faces.size());
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = points[point_ids[i]];
-    double best = std::numeric_limits<double>::infinity();
-    int best_face = 0;
+    std::size_t first = 0;
     for (std::size_t f = 0; f < faces.size(); ++f) {
-      const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
-      if (d < best) best = d, best_face = static_cast<int>(f);
+      gaps_[f] = (p - bounds_[f].centre).norm() - bounds_[f].radius;  // distance lower bound (if > 0)
+      if (gaps_[f] < gaps_[first]) first = f;
     }
-    assignment_[i] = best_face;
+    double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
+    std::size_t best_face = first;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      if (f == first || (gaps_[f] > 0 && gaps_[f] * gaps_[f] >= best)) continue;
+      const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
+      if (d < best || (d == best && f < best_face)) best = d, best_face = f;
+    }
+    assignment_[i] = static_cast<int>(best_face);
     sq_[i] = best;
     state.sq_distance += best;
   }
@@ -46,8 +75,9 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
     scratch_labels_.clear();
     for (std::size_t i = 0; i < n; ++i)
       if (assignment_[i] == static_cast<int>(f)) scratch_labels_.push_back(labels[point_ids[i]]);
-    face_labels_[f] = majority_label(scratch_labels_.data(), scratch_labels_.size());
-    for (int l : scratch_labels_) state.mislabeled += l != face_labels_[f];
+    const double area = triangle_area(v, faces[f].b, faces[f].c);
+    face_labels_[f] = rule.label(scratch_labels_.data(), scratch_labels_.size(), area);
+    state.mislabeled += LabelRule::mislabeled(scratch_labels_.data(), scratch_labels_.size(), face_labels_[f]);
   }
 
   // Contour: link edges against the outside faces, spokes between new faces.

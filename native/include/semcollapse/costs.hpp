@@ -9,8 +9,25 @@
 
 namespace semcollapse {
 
-/// Label of a face that holds no point: it neither mislabels nor makes contour.
+/// Label of an empty face too small to expect a point: it neither mislabels
+/// nor makes contour (the final labeling fills it from its neighbours).
 constexpr int kNoLabel = INT_MIN;
+/// Label of a face with too few points for its area: all its points count as mislabeled.
+constexpr int kUnknown = INT_MIN + 1;
+
+/// Section 7's labeling rule, applied during the collapse as well so that the
+/// costs see the labels the result will get.
+struct LabelRule {
+  double density = 0;        ///< points per unit area
+  double min_occupancy = 0;  ///< share of the expected count below which a face is unknown
+
+  /// kNoLabel for an empty face expected to hold fewer than one point,
+  /// kUnknown for a face with fewer than min_occupancy x expected points,
+  /// else the majority (ties: smallest label).
+  int label(const int* labels, std::size_t count, double area) const;
+  /// Points of a face of label `label` that do not carry it.
+  static int mislabeled(const int* labels, std::size_t count, int label);
+};
 
 /// A face (v, b, c) the collapse would create, v the new vertex.
 struct NewFace {
@@ -34,15 +51,19 @@ class StarCosts {
   /// Associates each point to its nearest new face and returns the state after
   /// the collapse. `assignment()` and `face_labels()` then hold the result.
   StarState evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                     const std::vector<Vec3>& points, const std::vector<int>& labels);
+                     const std::vector<Vec3>& points, const std::vector<int>& labels, const LabelRule& rule);
   const std::vector<int>& assignment() const { return assignment_; }    ///< new face of each point
   const std::vector<double>& sq_distances() const { return sq_; }       ///< to that face
   const std::vector<int>& face_labels() const { return face_labels_; }  ///< majority of each new face
 
  private:
+  struct Sphere {
+    Vec3 centre;
+    double radius;
+  };
   std::vector<int> assignment_, face_labels_, scratch_labels_;
-  std::vector<double> sq_;
-  std::vector<int> order_;
+  std::vector<double> sq_, gaps_;
+  std::vector<Sphere> bounds_;
 };
 
 }  // namespace semcollapse
