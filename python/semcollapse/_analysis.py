@@ -5,9 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
 from . import _arrays, _core
+from ._arrays import FloatArray, IntArray
 from ._records import Record
 
 
@@ -43,7 +42,7 @@ class Metrics(Record):
 
 
 def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, min_occupancy: float = 0.1,
-                unknown: int = -1) -> np.ndarray:
+                unknown: int = -1) -> IntArray:
     """(M,) int32 label of each face by majority vote of the points nearest to it.
 
     A face holding fewer than min_occupancy times the points its area leads to

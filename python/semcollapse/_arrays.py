@@ -12,11 +12,15 @@ import numbers
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int32]
 
 _INT32 = np.iinfo(np.int32)
 
 
-def _numeric(name: str, value: Any) -> np.ndarray:
+def _numeric(name: str, value: Any) -> npt.NDArray[Any]:
     try:
         array = np.asarray(value)
     except (TypeError, ValueError) as error:  # ragged nested lists, for one
@@ -28,20 +32,20 @@ def _numeric(name: str, value: Any) -> np.ndarray:
     return array
 
 
-def _check_shape(name: str, array: np.ndarray, shape: tuple[int | None, ...], text: str) -> None:
+def _check_shape(name: str, array: npt.NDArray[Any], shape: tuple[int | None, ...], text: str) -> None:
     if array.ndim != len(shape) or any(want is not None and got != want for got, want in zip(array.shape, shape)):
         raise ValueError(f"{name}: expected shape {text}, got {array.shape}")
 
 
-def _first_row(mask: np.ndarray) -> int:
+def _first_row(mask: npt.NDArray[np.bool_]) -> int:
     return int(np.argwhere(mask)[0][0])
 
 
-def _position(mask: np.ndarray) -> str:
+def _position(mask: npt.NDArray[np.bool_]) -> str:
     return f"{'row' if mask.ndim == 2 else 'index'} {_first_row(mask)}"
 
 
-def _to_int32(name: str, array: np.ndarray) -> np.ndarray:
+def _to_int32(name: str, array: npt.NDArray[Any]) -> IntArray:
     if array.dtype.kind == "f":
         bad = ~np.isfinite(array) | (array != np.trunc(array))
         if bad.any():
@@ -52,7 +56,7 @@ def _to_int32(name: str, array: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(array, dtype=np.int32)
 
 
-def coordinates(name: str, value: Any) -> np.ndarray:
+def coordinates(name: str, value: Any) -> FloatArray:
     """(n, 3) finite float64 coordinates, n > 0."""
     array = _numeric(name, value)
     _check_shape(name, array, (None, 3), "(n, 3)")
@@ -63,7 +67,7 @@ def coordinates(name: str, value: Any) -> np.ndarray:
     return array
 
 
-def faces(name: str, value: Any, vertex_count: int) -> np.ndarray:
+def faces(name: str, value: Any, vertex_count: int) -> IntArray:
     """(m, 3) int32 vertex indices in [0, vertex_count), m > 0."""
     array = _numeric(name, value)
     _check_shape(name, array, (None, 3), "(m, 3)")
@@ -76,24 +80,25 @@ def faces(name: str, value: Any, vertex_count: int) -> np.ndarray:
     return array
 
 
-def per_item(name: str, value: Any, count: int, item: str) -> np.ndarray:
+def per_item(name: str, value: Any, count: int, item: str) -> IntArray:
     """(count,) int32 values, one per point or face."""
     array = _numeric(name, value)
     _check_shape(name, array, (count,), f"({count},), one value per {item}")
     return _to_int32(name, array)
 
 
-def optional_per_item(name: str, value: Any, count: int, item: str) -> np.ndarray | None:
+def optional_per_item(name: str, value: Any, count: int, item: str) -> IntArray | None:
     return None if value is None else per_item(name, value, count, item)
 
 
-def integer(name: str, value: Any, minimum: int, maximum: int = _INT32.max) -> int:
+def integer(name: str, value: Any, minimum: int, maximum: int = int(_INT32.max)) -> int:
     """A Python int in [minimum, maximum] (bool is not an integer here)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name}: expected an integer, got {value!r}")
-    if not minimum <= value <= maximum:
-        raise ValueError(f"{name}: expected an integer in [{minimum}, {maximum}], got {value}")
-    return int(value)
+    number = int(value)
+    if not minimum <= number <= maximum:
+        raise ValueError(f"{name}: expected an integer in [{minimum}, {maximum}], got {number}")
+    return number
 
 
 def real(name: str, value: Any) -> float:

@@ -7,9 +7,8 @@ import os
 from dataclasses import dataclass
 from typing import Any, Union
 
-import numpy as np
-
 from . import _arrays, _core
+from ._arrays import FloatArray, IntArray
 from ._classes import ClassTable
 from ._records import Record
 
@@ -20,13 +19,13 @@ PathLike = Union[str, "os.PathLike[str]"]
 class Mesh(Record):
     """A triangle mesh as read from a file."""
 
-    vertices: np.ndarray
+    vertices: FloatArray
     """(N, 3) float64 coordinates."""
-    faces: np.ndarray
+    faces: IntArray
     """(M, 3) int32 vertex indices."""
-    face_labels: np.ndarray | None
+    face_labels: IntArray | None
     """(M,) int32 semantic labels, or None when the file has none."""
-    face_instances: np.ndarray | None
+    face_instances: IntArray | None
     """(M,) int32 instance ids, or None when the file has none."""
     double_precision: bool
     """The file stored doubles (write_mesh can keep that precision)."""
@@ -36,11 +35,11 @@ class Mesh(Record):
 class PointCloud(Record):
     """A labeled point cloud as read from a file."""
 
-    points: np.ndarray
+    points: FloatArray
     """(K, 3) float64 coordinates."""
-    labels: np.ndarray
+    labels: IntArray
     """(K,) int32 semantic labels."""
-    instances: np.ndarray | None
+    instances: IntArray | None
     """(K,) int32 instance ids, or None when the file has none."""
     label_property: str
     """The file's property the labels were read from."""

@@ -6,9 +6,8 @@ import threading
 from dataclasses import dataclass
 from typing import Any, Callable
 
-import numpy as np
-
 from . import _arrays, _core
+from ._arrays import FloatArray, IntArray
 from ._params import Params
 from ._records import Record
 
@@ -65,7 +64,7 @@ class CancelToken:
         self._event = threading.Event()
 
     def cancel(self) -> None:
-        """Asks every run using this token to stop (within about 100 ms)."""
+        """Asks every run using this token to stop at the native code's next check."""
         self._event.set()
 
     @property
@@ -97,13 +96,13 @@ class RunStats(Record):
 class Result(Record):
     """The structured mesh simplify() made, in the input's coordinate frame."""
 
-    vertices: np.ndarray
+    vertices: FloatArray
     """(N, 3) float64."""
-    faces: np.ndarray
+    faces: IntArray
     """(M, 3) int32."""
-    face_labels: np.ndarray
+    face_labels: IntArray
     """(M,) int32; Params.unknown_label for faces with too few points."""
-    face_instances: np.ndarray | None
+    face_instances: IntArray | None
     """(M,) int32, or None when no instances were given."""
     stats: RunStats
 
@@ -135,21 +134,22 @@ def _watch(call: Callable[[], Any], native: _core.Progress, progress: Callable[[
     The native call releases the GIL, so this thread and any other keep running Python.
     """
     outcome: dict[str, Any] = {}
+    # An Event, not Thread.join(): a join interrupted by Ctrl-C can leave Python 3.11
+    # believing the thread stopped while it still runs.
+    finished = threading.Event()
 
     def work() -> None:
         try:
             outcome["value"] = call()
         except BaseException as error:  # handed to the calling thread below
             outcome["error"] = error
+        finally:
+            finished.set()
 
-    worker = threading.Thread(target=work, name="semcollapse.simplify", daemon=True)
-    worker.start()
+    threading.Thread(target=work, name="semcollapse.simplify", daemon=True).start()
     reporter = _Reporter(progress) if progress is not None else None
     try:
-        while True:
-            worker.join(_POLL_SECONDS)
-            if not worker.is_alive():
-                break
+        while not finished.wait(_POLL_SECONDS):
             if cancel is not None and cancel.cancelled:
                 native.cancel()
             if reporter is not None:
@@ -157,7 +157,7 @@ def _watch(call: Callable[[], Any], native: _core.Progress, progress: Callable[[
     except BaseException:
         # Ctrl-C, or the callback raised: stop the native run before the error propagates.
         native.cancel()
-        worker.join()
+        finished.wait()
         raise
     if "error" in outcome:
         raise outcome.pop("error")
@@ -180,7 +180,8 @@ def simplify(vertices: Any, faces: Any, points: Any, labels: Any, *, instances: 
     progress(fraction, phase) is called from this thread about 20 times a second with
     a non-decreasing fraction in [0, 1], finally with (1.0, "done"); an exception it
     raises stops the run and propagates. cancel.cancel() from any thread, or Ctrl-C,
-    stops the run within about 100 ms: Cancelled (or KeyboardInterrupt) is raised.
+    stops the run at the native code's next check (a fraction of a second): Cancelled
+    (or KeyboardInterrupt) is raised.
     Bad input raises ValueError (TypeError for a value of the wrong kind).
     """
     vertices = _arrays.coordinates("vertices", vertices)

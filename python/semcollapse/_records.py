@@ -13,7 +13,7 @@ class Record:
 
     def as_dict(self) -> dict[str, Any]:
         """The fields as a plain dict (arrays are not copied)."""
-        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}  # type: ignore[arg-type]
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
 
     def __repr__(self) -> str:
         def show(value: Any) -> str:

@@ -1,12 +1,16 @@
+import signal
 import subprocess
+import sys
 import threading
 import time
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import semcollapse as sc
+from conftest import make_plane
 
 FAST = sc.Params(threads=1)  # small inputs: sparing thread start-ups on a busy machine
 TILE_EDGES = 400
@@ -26,7 +30,7 @@ def test_result_and_stats(plane):
     assert result.vertices.dtype == np.float64 and result.vertices.shape[1] == 3
     assert result.faces.dtype == np.int32 and result.faces.min() >= 0 and result.faces.max() < len(result.vertices)
     assert result.face_labels.dtype == np.int32 and result.face_labels.shape == (len(result.faces),)
-    assert set(result.face_labels.tolist()) == {1, 2}
+    assert {1, 2} <= set(result.face_labels.tolist()) <= {1, 2, -1}  # -1: too few points
     assert result.face_instances is None
     assert edge_count(result.faces) <= 60
 
@@ -46,10 +50,11 @@ def test_face_labels_are_the_majority_of_the_points(plane):
                                   sc.label_faces(result.vertices, result.faces, plane.points, plane.labels))
 
 
-def test_instances_label_faces_too(plane):
-    instances = np.where(plane.points[:, 1] < 0.5, 10, 20) + plane.labels
-    result = sc.simplify(plane.vertices, plane.faces, plane.points, plane.labels, instances=instances,
-                         target_edges=80, params=sc.Params(threads=1, boundaries="both"))
+def test_instances_label_faces_too():
+    scene = make_plane(8, 32)
+    instances = np.where(scene.points[:, 1] < 0.5, 10, 20) + scene.labels
+    result = sc.simplify(scene.vertices, scene.faces, scene.points, scene.labels, instances=instances,
+                         target_edges=60, params=sc.Params(threads=1, boundaries="both"))
     assert set(result.face_instances.tolist()) <= {11, 12, 21, 22, -1}
     assert len(set(result.face_instances.tolist()) - {-1}) == 4
 
@@ -182,3 +187,40 @@ def test_cancelled_token_raises_at_once(plane):
         run(plane, target_edges=60, params=FAST, cancel=token)
     assert time.perf_counter() - start < 0.5
     assert issubclass(sc.Cancelled, Exception)
+
+
+CTRL_C_CHILD = """
+import sys
+sys.path[:0] = [{python!r}, {tests!r}]
+import semcollapse as sc
+from conftest import make_plane
+
+scene = make_plane(32, 128)
+told = []
+
+def report(fraction, phase):
+    if phase == "collapse" and not told:
+        told.append(print("collapse", flush=True))
+
+try:
+    sc.simplify(scene.vertices, scene.faces, scene.points, scene.labels, target_edges=60,
+                params=sc.Params(threads=1), progress=report)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+
+
+def test_ctrl_c_stops_the_native_run(build_dir):
+    """SIGINT mid-run raises KeyboardInterrupt, and the native run ends with it (else the
+    interpreter would abort at exit with the worker still inside native code)."""
+    script = CTRL_C_CHILD.format(python=str(build_dir / "python"), tests=str(Path(__file__).parent))
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert child.stdout.readline().strip() == "collapse"
+        child.send_signal(signal.SIGINT)
+        interrupted_at = time.perf_counter()
+        out, err = child.communicate(timeout=60)
+    finally:
+        child.kill()
+    assert time.perf_counter() - interrupted_at < 2
+    assert (child.returncode, out.strip(), err) == (0, "interrupted", "")
