@@ -51,7 +51,8 @@ def write_zip(out, package):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--build-dir", type=Path, default=REPO / "build", help="CMake build directory (default: build/)")
+    parser.add_argument("--build-dir", type=Path, default=REPO / "build",
+                        help="CMake build directory (default: build/)")
     parser.add_argument("--out", type=Path, default=REPO / "dist" / "semcollapse_blender.zip", help="zip to write")
     parser.add_argument("--jobs", type=int, default=os.cpu_count(), help="parallel compile jobs")
     args = parser.parse_args()

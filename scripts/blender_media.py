@@ -33,9 +33,10 @@ EDGES = 3000
 def load_addon(zip_path):
     if not zip_path.exists():
         sys.exit(f"Error: {zip_path} is missing: run /usr/bin/python3 build_addon.py first")
-    unpacked = tempfile.mkdtemp(prefix="semcollapse_media_")
-    zipfile.ZipFile(zip_path).extractall(unpacked)
-    sys.path.insert(0, unpacked)
+    global _unpacked  # removed when Blender quits
+    _unpacked = tempfile.TemporaryDirectory(prefix="semcollapse_media_")
+    zipfile.ZipFile(zip_path).extractall(_unpacked.name)
+    sys.path.insert(0, _unpacked.name)
     import semcollapse_blender
     semcollapse_blender.register()
 

@@ -15,7 +15,7 @@ def _object_field(layout, scene, prop, test):
     layout.prop(scene.semcollapse, prop)
     default = settings.chosen(scene, prop, test) if getattr(scene.semcollapse, prop) is None else None
     if default is not None:
-        layout.label(text=f"Using '{default.name}', the only candidate", icon='INFO')
+        layout.label(text=f"Using '{default.name}'", icon='INFO')
 
 
 class VIEW3D_PT_semcollapse(_SemanticTab, bpy.types.Panel):
@@ -52,9 +52,8 @@ class VIEW3D_PT_semcollapse(_SemanticTab, bpy.types.Panel):
         if job is None:
             layout.operator("semcollapse.simplify", icon='MOD_DECIM')
         else:
-            row = layout.row()
-            row.label(text=f"{job.phase} {job.fraction:.0%}", icon='TIME')
-            row.operator("semcollapse.cancel", icon='CANCEL')
+            layout.label(text=f"Simplifying: {job.phase} {job.fraction:.0%}", icon='TIME')
+            layout.operator("semcollapse.cancel", icon='CANCEL')
 
 
 class VIEW3D_PT_semcollapse_advanced(_SemanticTab, bpy.types.Panel):

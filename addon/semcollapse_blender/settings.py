@@ -179,10 +179,12 @@ def _settings_class():
     defaults = sc.Params()
     annotations = {
         "mesh_object": bpy.props.PointerProperty(
-            type=bpy.types.Object, name="Mesh", description="Dense mesh to simplify",
+            type=bpy.types.Object, name="Mesh",
+            description="Dense mesh to simplify (empty: the scene's only mesh with faces)",
             poll=lambda self, obj: is_surface(obj)),
         "points_object": bpy.props.PointerProperty(
-            type=bpy.types.Object, name="Point cloud", description="Vertex-only mesh with a label point attribute",
+            type=bpy.types.Object, name="Point cloud",
+            description="Vertex-only mesh with a label point attribute (empty: the scene's only one)",
             poll=lambda self, obj: is_cloud(obj)),
         "label_attribute": bpy.props.EnumProperty(
             name="Labels", description="Point attribute holding the semantic labels", items=_label_items),

@@ -5,18 +5,11 @@ from pathlib import Path
 import bpy
 import numpy as np
 
+from inputs import height, labeled_points
+
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLE_MESH = REPO / "examples" / "data" / "city_mesh.ply"
 EXAMPLE_POINTS = REPO / "examples" / "data" / "city_points.ply"
-
-
-def height(x, y):
-    return 0.3 * np.sin(x) * np.cos(0.7 * y)
-
-
-def grid_labels(x, y):
-    """ASPRS 6 (building) east of a wavy line, 2 (ground) west of it."""
-    return np.where(x > 0.8 * np.sin(y), 6, 2).astype(np.int32)
 
 
 def empty_scene():
@@ -25,7 +18,7 @@ def empty_scene():
 
 
 def labeled_grid(cells=20, points=4000, offset=(0.0, 0.0, 0.0)):
-    """A bumpy 10 x 10 quad grid and a labeled point cloud (label, instance) sampling it."""
+    """inputs.grid as Blender makes it: a quad grid mesh and a cloud object with label and instance."""
     bpy.ops.mesh.primitive_grid_add(x_subdivisions=cells, y_subdivisions=cells, size=10)
     mesh_obj = bpy.context.active_object
     mesh_obj.name = "grid"
@@ -36,15 +29,12 @@ def labeled_grid(cells=20, points=4000, offset=(0.0, 0.0, 0.0)):
     mesh_obj.data.vertices.foreach_set("co", co.ravel())
     mesh_obj.location = offset
 
-    rng = np.random.default_rng(7)
-    xy = rng.uniform(-5, 5, (points, 2))
-    xyz = np.column_stack([xy, height(xy[:, 0], xy[:, 1])])
-    labels = grid_labels(xy[:, 0], xy[:, 1])
+    xyz, labels, instances = labeled_points(points)
     mesh = bpy.data.meshes.new("cloud")
     mesh.vertices.add(points)
     mesh.vertices.foreach_set("co", xyz.astype(np.float32).ravel())
     mesh.attributes.new("label", 'INT', 'POINT').data.foreach_set("value", labels)
-    mesh.attributes.new("instance", 'INT', 'POINT').data.foreach_set("value", (labels == 6).astype(np.int32))
+    mesh.attributes.new("instance", 'INT', 'POINT').data.foreach_set("value", instances)
     cloud = bpy.data.objects.new("cloud", mesh)
     cloud.location = offset
     bpy.context.scene.collection.objects.link(cloud)

@@ -7,19 +7,29 @@ from pathlib import Path
 import numpy as np
 
 
+def height(x, y):
+    """The bumpy ground of the test scenes, over [-5, 5] x [-5, 5]."""
+    return 0.3 * np.sin(x) * np.cos(0.7 * y)
+
+
+def labeled_points(count=4000):
+    """(count, 3) points on the ground; labels 6 (building) east of a wavy line, 2 (ground) west of
+    it; instance 1 for the building, 0 elsewhere."""
+    xy = np.random.default_rng(7).uniform(-5, 5, (count, 2))
+    labels = np.where(xy[:, 0] > 0.8 * np.sin(xy[:, 1]), 6, 2).astype(np.int32)
+    return np.column_stack([xy, height(xy[:, 0], xy[:, 1])]), labels, (labels == 6).astype(np.int32)
+
+
 def grid(cells=20, points=4000, offset=(0.0, 0.0, 0.0)):
-    """A bumpy triangulated 10 x 10 grid and a labeled cloud on it (labels 2 and 6, instances 0 and 1)."""
+    """A triangulated cells x cells grid of the ground and labeled_points(points), moved by offset."""
     u = np.linspace(-5, 5, cells + 1)
-    x, y = np.meshgrid(u, u)
-    vertices = np.column_stack([x.ravel(), y.ravel(), 0.3 * np.sin(x.ravel()) * np.cos(0.7 * y.ravel())])
+    x, y = (c.ravel() for c in np.meshgrid(u, u))
     i, j = np.meshgrid(np.arange(cells), np.arange(cells))
     a = (j * (cells + 1) + i).ravel()
-    faces = np.concatenate([np.column_stack([a, a + 1, a + cells + 2]), np.column_stack([a, a + cells + 2, a + cells + 1])])
-    rng = np.random.default_rng(7)
-    xy = rng.uniform(-5, 5, (points, 2))
-    xyz = np.column_stack([xy, 0.3 * np.sin(xy[:, 0]) * np.cos(0.7 * xy[:, 1])])
-    labels = np.where(xy[:, 0] > 0.8 * np.sin(xy[:, 1]), 6, 2)
-    return vertices + offset, faces, xyz + offset, labels, (labels == 6).astype(int)
+    faces = np.concatenate([np.column_stack([a, a + 1, a + cells + 2]),
+                            np.column_stack([a, a + cells + 2, a + cells + 1])])
+    xyz, labels, instances = labeled_points(points)
+    return np.column_stack([x, y, height(x, y)]) + offset, faces, xyz + offset, labels, instances
 
 
 def write_ply_mesh(path, vertices, faces):
