@@ -19,6 +19,14 @@ double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (a + t * ab - p).norm();
 }
 
+// The line through s and t, measured as the signed distance to it, positive on its left.
+struct Line {
+  Vec2 normal;
+  double offset;
+  Line(const Vec2& s, const Vec2& t) : normal(Vec2(s.y() - t.y(), t.x() - s.x()).normalized()), offset(normal.dot(s)) {}
+  double signed_distance(const Vec2& p) const { return normal.dot(p) - offset; }
+};
+
 // Distance from p to the counter-clockwise triangle abc, 0 inside. Outside, the
 // nearest point lies on a side p is beyond.
 double triangle_distance(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
@@ -51,6 +59,11 @@ constexpr int kGridHalfSize = 3;
 constexpr double kFinalStep = 1e-4;       // the cross-pattern search stops below this step
 constexpr int kEdgeLevels = 7;            // start points tried along the edge: t = odd / 2^(level+1)
 constexpr int kMaxMoves = 1000;           // safety bound on the cross-pattern moves
+// Larger point sets are thinned to this many: the search costs points x faces x
+// candidates, stars late in a collapse carry thousands of points, and p* stops
+// getting closer to the corner beyond about a thousand (measured 0.070, 0.064 and
+// 0.061 scale on average for 500, 1000 and 3000 points; the ramp's bias dominates).
+constexpr std::size_t kMaxPoints = 1000;
 
 /// The problem in the tangent plane: 2-D link, points and compact labels, with
 /// the scratch the impurity needs, so that evaluating a candidate allocates nothing.
@@ -60,10 +73,14 @@ class Search {
       : origin_(origin), u_(u), w_(w), scale_(scale) {
     link_.reserve(problem.link.size());
     for (const auto& side : problem.link) link_.push_back({project(side[0]), project(side[1])});
-    points_.reserve(problem.points.size());
-    for (const Vec3& p : problem.points) points_.push_back(project(p));
-    labels_.reserve(problem.labels.size());
-    for (int label : problem.labels) labels_.push_back(label_index(label));
+    const std::size_t n = problem.points.size(), count = std::min(n, kMaxPoints);
+    points_.reserve(count);
+    labels_.reserve(count);
+    for (std::size_t k = 0; k < count; ++k) {  // evenly spaced: deterministic, in proportion to each face's
+      const std::size_t i = k * n / count;
+      points_.push_back(project(problem.points[i]));
+      labels_.push_back(label_index(problem.labels[i]));
+    }
     weights_.resize(link_.size() * distinct_.size());
   }
 
@@ -87,13 +104,14 @@ class Search {
     for (std::size_t f = 0; f < link_.size(); ++f) {
       const Vec2& a = link_[f][0];
       const Vec2& b = link_[f][1];
-      const Vec2 lo = (v.cwiseMin(a).cwiseMin(b).array() - width).matrix();
-      const Vec2 hi = (v.cwiseMax(a).cwiseMax(b).array() + width).matrix();
+      const Line sides[3] = {{v, a}, {a, b}, {b, v}};
       double* face_weights = &weights_[f * n_labels];
       for (std::size_t i = 0; i < points_.size(); ++i) {
         const Vec2& p = points_[i];
-        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
-        const double membership = 1 - triangle_distance(p, v, a, b) / width;
+        const double depth =
+            std::min({sides[0].signed_distance(p), sides[1].signed_distance(p), sides[2].signed_distance(p)});
+        if (depth <= -width) continue;  // beyond a side's line by the width: beyond the face
+        const double membership = depth >= 0 ? 1 : 1 - triangle_distance(p, v, a, b) / width;
         if (membership > 0) face_weights[labels_[i]] += membership;
       }
     }
