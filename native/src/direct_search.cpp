@@ -76,7 +76,7 @@ class Search {
     const std::size_t n = problem.points.size(), count = std::min(n, kMaxPoints);
     points_.reserve(count);
     labels_.reserve(count);
-    for (std::size_t k = 0; k < count; ++k) {  // evenly spaced: deterministic, in proportion to each face's
+    for (std::size_t k = 0; k < count; ++k) {  // evenly spaced, so that every face keeps its share
       const std::size_t i = k * n / count;
       points_.push_back(project(problem.points[i]));
       labels_.push_back(label_index(problem.labels[i]));

@@ -10,7 +10,8 @@ namespace semcollapse {
 
 struct DirectSearchProblem {
   Vec3 v0, v1;  ///< endpoints of the collapsing edge
-  /// Each face after the collapse is (v, link[i][0], link[i][1]), v the new vertex.
+  /// Each face after the collapse is (v, link[i][0], link[i][1]), v the new vertex,
+  /// counter-clockwise seen from `normal` when it is not inverted.
   std::vector<std::array<Vec3, 2>> link;
   Vec3 normal;  ///< of the local tangent plane P
   std::vector<Vec3> points;  ///< the points of the faces around the edge
@@ -24,6 +25,11 @@ struct DirectSearchResult {
   double impurity = 0;          ///< continuous label mixing at p*
 };
 
+/// In the plane P through the edge midpoint normal to `normal`, the placement of the new
+/// vertex that minimises the label impurity of the new faces (a membership-weighted share
+/// of points in faces of another majority label), over placements that invert no face:
+/// a start along the edge, a coarse grid, then a cross-pattern search down to 1e-4 of the
+/// mean link edge length. Uses at most 1000 points (evenly thinned). Thread-safe.
 DirectSearchResult direct_search(const DirectSearchProblem& problem);
 
 }  // namespace semcollapse
