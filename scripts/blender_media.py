@@ -57,6 +57,7 @@ def structured_scene():
     shift = result.location.copy()
     for obj in bpy.context.scene.objects:
         obj.location -= shift
+    bpy.context.view_layer.update()  # matrix_world follows location only then
     return result
 
 

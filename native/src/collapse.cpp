@@ -193,8 +193,8 @@ class Engine {
       for (auto u : m_.vv_range(kept)) touch(u);
       evaluate_and_push(affected);
 
+      if (progress_) progress_->check();
       if (progress_ && (stats.collapses & 63) == 0) {
-        progress_->check();
         double fraction = 0;
         if (params_.target_edges > 0 && start_edges > params_.target_edges)
           fraction = std::max(fraction, double(start_edges - edges) / double(start_edges - params_.target_edges));
@@ -252,18 +252,21 @@ class Engine {
     candidates_.resize(m_.n_edges());
     const int n = static_cast<int>(edges.size());
     std::exception_ptr error;
-#pragma omp parallel for schedule(dynamic, 4) num_threads(threads_) if (n > 8)
+    // Only the first costing is worth threads: waking them for the handful of
+    // edges a collapse changes costs more than it saves.
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_) if (n > 256)
     for (int i = 0; i < n; ++i) {
+      if (progress_ && progress_->cancelled()) continue;  // drain quickly; check() throws below
       try {
         candidates_[edges[i]] = evaluate(m_.edge_handle(edges[i]), scratch_[omp_get_thread_num()]);
       } catch (...) {
 #pragma omp critical
         error = std::current_exception();
       }
-      if (i % 4096 == 4095 && progress_ && omp_get_thread_num() == 0 && stats_.collapses == 0)
-        progress_->set_fraction(double(i) / n);
+      if (progress_ && i % 1024 == 1023 && omp_get_thread_num() == 0) progress_->set_fraction(double(i) / n);
     }
     if (error) std::rethrow_exception(error);
+    if (progress_) progress_->check();
     for (int e : edges) {
       ++version_[e];
       if (candidates_[e].legal) queue_.push({candidates_[e].cost, e, version_[e]});

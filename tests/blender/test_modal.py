@@ -29,13 +29,11 @@ def invoke():
         return bpy.ops.semcollapse.simplify('INVOKE_DEFAULT')
 
 def scenario():
+    # Cancel a run big enough to still be going after 0.3 s.
     empty_scene()
     labeled_grid(cells=150, points=60000)
     bpy.context.scene.semcollapse.target_ratio = 0.05
-    with bpy.context.temp_override(**view3d()):
-        bpy.ops.ed.undo_push(message="scene ready")
     before = snapshot()
-
     out["invoked"] = sorted(invoke())
     out["running"] = operators.running_job is not None
     yield 0.3
@@ -44,7 +42,12 @@ def scenario():
         yield 0.1
     out["unchanged_after_cancel"] = snapshot() == before
 
-    bpy.context.scene.semcollapse.target_ratio = 0.5
+    # Run a small one to the end, then undo it.
+    empty_scene()
+    labeled_grid()
+    bpy.context.scene.semcollapse.target_ratio = 0.2
+    with bpy.context.temp_override(**view3d()):
+        bpy.ops.ed.undo_push(message="scene ready")
     invoke()
     while operators.running_job is not None:
         yield 0.2
