@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import semcollapse as sc
-from conftest import make_plane
+from conftest import Scene, make_plane
 
 FAST = sc.Params(threads=1)  # small inputs: sparing thread start-ups on a busy machine
 TILE_EDGES = 400
@@ -101,8 +101,11 @@ class Observed:
 
 
 @pytest.fixture(scope="module")
-def observed(tile):
-    """One run of the tile with a progress callback, while another Python thread ticks."""
+def observed(example_paths):
+    """One run of the whole example (geometry only: long enough to watch, a few seconds)
+    with a progress callback, while another Python thread ticks."""
+    mesh, cloud = sc.read_mesh(example_paths[0]), sc.read_points(example_paths[1])
+    scene = Scene(mesh.vertices, mesh.faces, cloud.points, cloud.labels, cloud.instances)
     calls, ticks, stop = [], [], threading.Event()
 
     def tick():
@@ -114,7 +117,7 @@ def observed(tile):
     ticker.start()
     start = time.perf_counter()
     try:
-        result = run(tile, target_edges=TILE_EDGES, params=FAST,
+        result = run(scene, target_edges=1500, params=sc.Params.preset("without_point_cloud"),
                      progress=lambda f, p: calls.append((f, p, threading.get_ident(), time.perf_counter())))
     finally:
         end = time.perf_counter()
@@ -193,7 +196,7 @@ CTRL_C_CHILD = """
 import sys
 sys.path[:0] = [{python!r}, {tests!r}]
 import semcollapse as sc
-from conftest import make_plane
+from conftest import Scene, make_plane
 
 scene = make_plane(32, 128)
 told = []
