@@ -46,10 +46,13 @@ def structured_scene():
     for obj in list(bpy.data.objects):
         bpy.data.objects.remove(obj)
     config = bpy.context.scene.semcollapse
+    # Short names: they fit the sidebar's default width (Blender 3.4 cannot widen it from Python).
     bpy.ops.semcollapse.import_mesh(filepath=str(EXAMPLE / "city_mesh.ply"))
     config.mesh_object = bpy.context.active_object
+    config.mesh_object.name = "city"
     bpy.ops.semcollapse.import_points(filepath=str(EXAMPLE / "city_points.ply"))
     config.points_object = bpy.context.active_object
+    config.points_object.name = "lidar"
     config.target_edges, config.target_ratio = EDGES, 0
     bpy.ops.semcollapse.simplify()
     result = bpy.context.active_object
@@ -73,8 +76,8 @@ def add_wireframe(result):
     wire.matrix_world = result.matrix_world
     bpy.context.scene.collection.objects.link(wire)
     modifier = wire.modifiers.new("edges", 'WIREFRAME')
-    modifier.thickness = 0.12
-    modifier.use_replace = True
+    modifier.thickness = 0.15
+    modifier.use_even_offset = False  # even offset spikes at the sharp corners of the open border
 
 
 def render(result, path):
@@ -86,6 +89,8 @@ def render(result, path):
     scene.world = scene.world or bpy.data.worlds.new("media")
     scene.world.color = (0.8, 0.8, 0.8)
     scene.render.resolution_x, scene.render.resolution_y = 1200, 800
+    for obj in scene.objects:
+        obj.hide_render = obj is not result
     add_wireframe(result)
 
     corners = [result.matrix_world @ Vector(c) for c in result.bound_box]
@@ -93,7 +98,7 @@ def render(result, path):
     radius = max((c - center).length for c in corners)
     camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
     camera.data.clip_end = 10 * radius
-    camera.location = center + Vector((-0.55, -1.0, 0.75)).normalized() * 2.2 * radius
+    camera.location = center + Vector((-0.55, -1.0, 0.75)).normalized() * 2.7 * radius
     camera.rotation_euler = (center - camera.location).to_track_quat('-Z', 'Y').to_euler()
     scene.collection.objects.link(camera)
     scene.camera = camera
@@ -115,7 +120,8 @@ def screenshot_steps(path):
     """Timer steps (each yield waits that many seconds) once Blender's window is up."""
     window, area, regions = _view3d()
     with bpy.context.temp_override(window=window, area=area, region=regions['WINDOW']):
-        structured_scene()
+        result = structured_scene()
+        bpy.context.scene.semcollapse.points_object.hide_set(True)  # 40,000 dots would hide the mesh
         space = area.spaces.active
         space.shading.type = 'SOLID'
         space.shading.color_type = 'MATERIAL'
@@ -125,12 +131,11 @@ def screenshot_steps(path):
         view.view_perspective = 'PERSP'
         view.view_rotation = Euler((math.radians(55), 0, math.radians(-30))).to_quaternion()
         bpy.ops.view3d.view_selected()
+        result.select_set(False)
     yield 1.0
-    # Widen the sidebar (drag its left edge), then scroll its tab strip to the last tab, "Semantic".
+    # Scroll the sidebar's tab strip down to its last tab, "Semantic".
     sidebar = regions['UI']
     y = window.height - (sidebar.y + sidebar.height // 2)
-    _xdotool("mousemove", sidebar.x + 2, y, "mousedown", 1, "mousemove", sidebar.x - 120, y, "mouseup", 1)
-    yield 0.5
     _xdotool("mousemove", sidebar.x + sidebar.width - 8, y, "click", "--repeat", 8, "--delay", 50, 5)
     yield 1.0
     with bpy.context.temp_override(window=window, area=area):
