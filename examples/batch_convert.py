@@ -43,6 +43,9 @@ def parse_args(argv):
     args = parser.parse_args(argv)
     if args.edges is None and args.ratio is None and args.max_cost is None:
         fail("give a target: --edges, --ratio or --max-cost")
+    if (args.edges is not None and args.edges < 1) or (args.ratio is not None and not 0 < args.ratio <= 1) \
+            or (args.max_cost is not None and args.max_cost < 0):
+        fail("--edges must be >= 1, --ratio in (0, 1] and --max-cost >= 0")
     if os.path.splitext(args.out)[1].lower() not in OUTPUTS:
         fail(f"--out must end in {', '.join(OUTPUTS)}: {args.out}")
     json_classes = args.classes.endswith(".json")
@@ -68,9 +71,10 @@ def main():
     if not addon_utils.enable(ADDON, default_set=False) or not hasattr(bpy.types, "SEMCOLLAPSE_OT_simplify"):
         fail(f"the {ADDON} add-on is not installed: install dist/semcollapse_blender.zip in Blender's preferences")
     from semcollapse_blender import semcollapse as sc
+    if args.preset and args.preset not in sc.preset_names():
+        fail(f"unknown preset {args.preset!r}; choose from {', '.join(sc.preset_names())}")
 
-    scene = bpy.context.scene
-    config = scene.semcollapse
+    config = bpy.context.scene.semcollapse
     run(bpy.ops.semcollapse.import_mesh, filepath=os.path.abspath(args.mesh))
     config.mesh_object = bpy.context.active_object
     run(bpy.ops.semcollapse.import_points, filepath=os.path.abspath(args.points))
@@ -85,8 +89,6 @@ def main():
     else:
         config.classes, config.classes_file = "file", os.path.abspath(args.classes)
     if args.preset:
-        if args.preset not in sc.preset_names():
-            fail(f"unknown preset {args.preset!r}; choose from {', '.join(sc.preset_names())}")
         run(bpy.ops.semcollapse.load_preset, preset=args.preset)
 
     run(bpy.ops.semcollapse.simplify)

@@ -52,6 +52,7 @@ def test_batch_other_outputs(blender, inputs, tmp_path, sc, extension):
     (["--mesh", "{dir}/missing.ply", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.glb"], "no such file"),
     (["--mesh", "{mesh}", "--points", "{points}", "--edges", "many", "--out", "{dir}/o.glb"], "invalid int value"),
     (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100"], "--out"),
+    (["--mesh", "{mesh}", "--points", "{points}", "--ratio", "1.5", "--out", "{dir}/o.glb"], "--ratio in (0, 1]"),
     (["--mesh", "{mesh}", "--points", "{points}", "--out", "{dir}/o.glb"], "give a target"),
     (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.obj"], "--out must end in"),
     (["--mesh", "{mesh}", "--points", "{points}", "--edges", "100", "--out", "{dir}/o.glb", "--preset", "fast"],
