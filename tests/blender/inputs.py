@@ -60,11 +60,25 @@ def write_las(path, points, classification, scale=0.001):
     path.write_bytes(header + records)
 
 
-def read_glb_json(path):
-    """The JSON chunk of a binary glTF file."""
+def read_glb(path):
+    """(JSON chunk, accessor index -> numpy array) of a binary glTF file."""
     data = Path(path).read_bytes()
     magic, version, length = struct.unpack_from("<4sII", data)
     assert magic == b"glTF" and version == 2 and length == len(data)
-    chunk_length, chunk_type = struct.unpack_from("<I4s", data, 12)
-    assert chunk_type == b"JSON"
-    return json.loads(data[20:20 + chunk_length])
+    json_length, json_type = struct.unpack_from("<I4s", data, 12)
+    bin_length, bin_type = struct.unpack_from("<I4s", data, 20 + json_length)
+    assert (json_type, bin_type) == (b"JSON", b"BIN\0")
+    gltf = json.loads(data[20:20 + json_length])
+    binary = data[28 + json_length:28 + json_length + bin_length]
+    types = {5126: np.float32, 5125: np.uint32, 5123: np.uint16, 5121: np.uint8}
+    sizes = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+
+    def accessor(index):
+        a = gltf["accessors"][index]
+        view = gltf["bufferViews"][a["bufferView"]]
+        dtype = types[a["componentType"]]
+        values = np.frombuffer(binary, dtype, a["count"] * sizes[a["type"]],
+                               view.get("byteOffset", 0) + a.get("byteOffset", 0))
+        return values.reshape(a["count"], -1)
+
+    return gltf, accessor

@@ -211,6 +211,8 @@ def test_presets_defaults_and_attribute_choice(blender):
         from bpy_scene import empty_scene, labeled_grid
         from semcollapse_blender import settings
         from semcollapse_blender import semcollapse as sc
+        targets = {"target_edges", "target_ratio", "max_cost"}
+        assert set(settings.PARAM_NAMES) | targets == set(sc.Params._fields)  # every parameter is shown
         config = bpy.context.scene.semcollapse
         config.target_edges, config.target_ratio, config.max_cost = 500, 0.1, 0
 

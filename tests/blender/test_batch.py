@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from inputs import grid, read_glb_json, write_ply_mesh, write_ply_points
+from inputs import grid, read_glb, write_ply_mesh, write_ply_points
 
 
 @pytest.fixture
@@ -22,14 +22,17 @@ def test_batch_glb(blender, inputs, tmp_path, sc):
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "semcollapse: collapse" in proc.stdout and f"Wrote {out}" in proc.stdout
 
-    gltf = read_glb_json(out)
+    gltf, accessor = read_glb(out)
     assert len(gltf["meshes"]) == 1  # the structured mesh only, not the hidden input nor the cloud
-    primitives = gltf["meshes"][0]["primitives"]
-    names = [gltf["materials"][p["material"]]["name"] for p in primitives]
     table = sc.ClassTable.asprs()
-    assert sorted(names) == sorted(table.lookup(label)[0] for label in (2, 6))  # one primitive per class
-    for primitive in primitives:
-        assert {"POSITION", "_SEMANTIC_LABEL", "_INSTANCE_ID"} <= set(primitive["attributes"])
+    labels = {}
+    for primitive in gltf["meshes"][0]["primitives"]:  # one per class, its material named after it
+        name = gltf["materials"][primitive["material"]]["name"]
+        values = np.unique(accessor(primitive["attributes"]["_SEMANTIC_LABEL"]))
+        assert len(values) == 1 and table.lookup(int(values[0]))[0] == name, (name, values)
+        labels[name] = int(values[0])
+        assert "_INSTANCE_ID" in primitive["attributes"]
+    assert {2, 6} <= set(labels.values()) <= {2, 6, -1}
 
 
 @pytest.mark.parametrize("extension", [".ply", ".blend"])
