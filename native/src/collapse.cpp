@@ -364,9 +364,15 @@ class Engine {
   // ---- label preservation and contour objectives (eq. 6-8) ----
 
   void add_segmentation_objectives(HalfedgeHandle h, LeastSquares& ls, Scratch& s) const {
+    // Contour points: the link vertices joined to v0 or v1 by a contour edge;
+    // pulling v towards them straightens the contour through it.
+    const VertexHandle v0 = m_.from_vertex_handle(h), v1 = m_.to_vertex_handle(h);
     s.contour.clear();
-    for (VertexHandle v : {m_.from_vertex_handle(h), m_.to_vertex_handle(h)})
-      if (on_contour(v)) s.contour.push_back(star_point(v));
+    for (VertexHandle v : {v0, v1})
+      for (auto he : m_.voh_range(v)) {
+        const VertexHandle w = m_.to_vertex_handle(he);
+        if (w != v0 && w != v1 && on_contour(he)) s.contour.push_back(star_point(w));
+      }
     add_contour_points(ls, s.contour, params_.lambda7);
 
     s.labels.clear();
@@ -379,14 +385,12 @@ class Engine {
     add_label_planes(ls, s.planes, params_.lambda6);
   }
 
-  bool on_contour(VertexHandle v) const {
-    for (auto he : m_.voh_range(v)) {
-      const FaceHandle f = m_.face_handle(he), g = m_.opposite_face_handle(he);
-      if (!f.is_valid() || !g.is_valid()) continue;
-      const int a = face_label_[f.idx()], b = face_label_[g.idx()];
-      if (a != kNoLabel && b != kNoLabel && a != b) return true;
-    }
-    return false;
+  /// The edge of `he` lies between two faces of different labels.
+  bool on_contour(HalfedgeHandle he) const {
+    const FaceHandle f = m_.face_handle(he), g = m_.opposite_face_handle(he);
+    if (!f.is_valid() || !g.is_valid()) return false;
+    const int a = face_label_[f.idx()], b = face_label_[g.idx()];
+    return a != kNoLabel && b != kNoLabel && a != b;
   }
 
   /// One plane between two labels, or one per label against the others.
@@ -492,9 +496,8 @@ class Engine {
       before.mislabeled += face_mislabeled_[f.idx()];
       for (auto he : m_.fh_range(f)) {
         const FaceHandle g = m_.opposite_face_handle(he);
-        if (!g.is_valid() || (contains(s.faces, g) && g.idx() < f.idx())) continue;  // each edge once
-        const int a = face_label_[f.idx()], b = face_label_[g.idx()];
-        if (a != kNoLabel && b != kNoLabel && a != b) before.contour += m_.calc_edge_length(he);
+        if (g.is_valid() && contains(s.faces, g) && g.idx() < f.idx()) continue;  // each edge once
+        if (on_contour(he)) before.contour += m_.calc_edge_length(he);
       }
     }
     const StarState after = s.costs.evaluate(v, s.new_faces, s.points, *cloud_.points, *cloud_.labels, rule_);
