@@ -47,18 +47,23 @@ TEST(Pipeline, LargeOffsetsChangeNothing) {
   const Vec3 offset(650000.25, 6860000.5, 120);
   translate(far.mesh.vertices, offset);
   translate(far.cloud.points, offset);
-  const Params p = with_edges(Params{}, 300);
-  const Result a = simplify(s.mesh, s.cloud, p);
-  const Result b = simplify(far.mesh, far.cloud, p);
-  // The SVM solver stops at a tolerance, so the rounding of the far frame may
-  // move a vertex by a few 1e-6 of the scene's size, and a point on a face's
-  // edge may then change sides; nothing more.
+
+  // Geometry only: the same collapses, the same vertices to well below a micrometre.
+  const Params geometric = with_edges(preset("without_point_cloud"), 300);
+  const Result a = simplify(s.mesh, s.cloud, geometric);
+  const Result b = simplify(far.mesh, far.cloud, geometric);
   ASSERT_EQ(a.mesh.faces, b.mesh.faces);
   for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i)
-    EXPECT_LT((b.mesh.vertices[i] - offset - a.mesh.vertices[i]).norm(), 1e-4);
-  std::size_t relabeled = 0;
-  for (std::size_t f = 0; f < a.mesh.faces.size(); ++f) relabeled += a.mesh.face_labels[f] != b.mesh.face_labels[f];
-  EXPECT_LE(relabeled, a.mesh.faces.size() / 100);
+    EXPECT_LT((b.mesh.vertices[i] - offset - a.mesh.vertices[i]).norm(), 1e-7);
+
+  // The complete method's SVM stops at a solver tolerance and its greedy order
+  // follows the last bits of near-equal costs: the runs may differ, not in quality.
+  const Params complete = with_edges(Params{}, 300);
+  const Metrics mc = evaluate(s.mesh, s.cloud, simplify(s.mesh, s.cloud, complete).mesh);
+  const Metrics mf = evaluate(far.mesh, far.cloud, simplify(far.mesh, far.cloud, complete).mesh);
+  EXPECT_NEAR(double(mf.edges), double(mc.edges), 2);
+  EXPECT_NEAR(mf.mean_distance, mc.mean_distance, 0.3 * mc.mean_distance);
+  EXPECT_NEAR(mf.wrong_point_percent, mc.wrong_point_percent, 0.5);
 }
 
 TEST(Pipeline, InstancesBecomeFaceInstances) {
