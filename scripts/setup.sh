@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libopenmesh-dev libnanoflann-dev libsvm-dev   # the core's libraries
   libgtest-dev                         # C++ tests
   python3-dev pybind11-dev python3-numpy python3-pytest      # Python module and tests
-  blender xvfb                         # the add-on, its tests and its screenshots
+  blender xvfb xdotool                 # the add-on, its tests and its screenshots
 )
 
 missing=()
