@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import semcollapse as sc
-from conftest import Scene, make_plane
+from scenes import Scene, make_plane
 
 FAST = sc.Params(threads=1)  # small inputs: sparing thread start-ups on a busy machine
 TILE_EDGES = 400
@@ -196,7 +196,7 @@ CTRL_C_CHILD = """
 import sys
 sys.path[:0] = [{python!r}, {tests!r}]
 import semcollapse as sc
-from conftest import Scene, make_plane
+from scenes import Scene, make_plane
 
 scene = make_plane(32, 128)
 told = []

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import semcollapse as sc
-from conftest import make_plane
+from scenes import make_plane
 
 FAST = sc.Params(threads=1)  # small inputs: sparing thread start-ups on a busy machine
 
