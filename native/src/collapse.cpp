@@ -177,8 +177,9 @@ class Engine {
       affected.clear();
       ++stamp_;
       edge_stamp_.resize(m_.n_edges(), 0);
-      // Queued edges are costed again lazily, when they reach the top; the
-      // others (illegal until now) at once, as the change may have freed them.
+      // The edges at the new vertex are costed again at once, and so are the
+      // illegal ones around (the change may have freed them); the queued edges
+      // one ring further out lazily, when they reach the top of the queue.
       auto touch = [&](VertexHandle u) {
         for (auto e : m_.ve_range(u)) {
           if (edge_stamp_[e.idx()] == stamp_) continue;
