@@ -70,8 +70,9 @@ std::vector<std::size_t> training_indices(const std::vector<char>& positive) {
 // unchanged to a degree, while the solver's time grows with C (0.3 s per call on 200
 // points at 1e4; at 1e5, libsvm's 10^7-iteration limit, whose warning goes straight
 // to stderr) and the plane tilts out of the surface, wedging mislabeled points
-// through the cloud's thin normal direction.
-constexpr double kMaxUnitFrameC = 10;
+// through the cloud's thin normal direction. On the whole Fandisk run (1,000 edges)
+// a cap of 100 leaves 0.0075 % wrong points where 10 left 0.018 %, in no more time.
+constexpr double kMaxUnitFrameC = 100;
 
 // The decision w.x - rho > 0 for the positive side, in the unit frame; w = 0 on failure.
 struct UnitPlane {
