@@ -102,8 +102,8 @@ class Observed:
 
 @pytest.fixture(scope="module")
 def observed(example_paths):
-    """One run of the whole example (geometry only: long enough to watch, a few seconds)
-    with a progress callback, while another Python thread ticks."""
+    """One run of the whole example (a few seconds: long enough to watch) with a
+    progress callback, while another Python thread ticks."""
     mesh, cloud = sc.read_mesh(example_paths[0]), sc.read_points(example_paths[1])
     scene = Scene(mesh.vertices, mesh.faces, cloud.points, cloud.labels, cloud.instances)
     calls, ticks, stop = [], [], threading.Event()
@@ -117,7 +117,7 @@ def observed(example_paths):
     ticker.start()
     start = time.perf_counter()
     try:
-        result = run(scene, target_edges=1500, params=sc.Params.preset("without_point_cloud"),
+        result = run(scene, target_edges=12000,
                      progress=lambda f, p: calls.append((f, p, threading.get_ident(), time.perf_counter())))
     finally:
         end = time.perf_counter()
