@@ -88,7 +88,8 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   validate(cloud);
   Progress quiet;
   if (!progress) progress = &quiet;
-  if (params.threads > 0) omp_set_num_threads(params.threads);
+  // OpenMP's thread count is process-wide: set it for every run, so that 0 means all cores again after a run with 1.
+  omp_set_num_threads(params.threads > 0 ? params.threads : omp_get_num_procs());
   Result result;
   RunStats& stats = result.stats;
   stats.input_faces = input.faces.size();
