@@ -88,7 +88,8 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   validate(cloud);
   Progress quiet;
   if (!progress) progress = &quiet;
-  // OpenMP's thread count is process-wide: set it for every run, so that 0 means all cores again after a run with 1.
+  // OpenMP's thread count is process-wide: set it on every run, so that 0
+  // means all cores again after a run that asked for fewer.
   omp_set_num_threads(params.threads > 0 ? params.threads : omp_get_num_procs());
   Result result;
   RunStats& stats = result.stats;
