@@ -33,6 +33,7 @@ struct Scratch {
   EdgeStar star;
   std::vector<FaceHandle> faces;      ///< faces around the edge (incident to v0 or v1)
   std::vector<FaceHandle> survivors;  ///< faces that remain, in new_faces order
+  std::vector<FaceHandle> outside;    ///< the face across each new face's link edge (may be invalid)
   std::vector<NewFace> new_faces;
   std::vector<Vec3> old_normals;      ///< of each survivor
   std::vector<int> link_ids;          ///< vertex ids of star.link
@@ -307,6 +308,7 @@ class Engine {
     star.clear();
     s.faces.clear();
     s.survivors.clear();
+    s.outside.clear();
     s.new_faces.clear();
     s.old_normals.clear();
     s.link_ids.clear();
@@ -335,6 +337,7 @@ class Engine {
       nf.c_id = cc.idx();
       const FaceHandle outside = m_.opposite_face_handle(second);
       nf.outside_label = with_points_ && outside.is_valid() ? face_label_[outside.idx()] : kNoLabel;
+      s.outside.push_back(outside);
       s.new_faces.push_back(nf);
       s.survivors.push_back(f);
       s.old_normals.push_back(area_normal(tri[0], tri[1], tri[2]));
@@ -469,8 +472,7 @@ class Engine {
       for (std::size_t j = 0; j < n; ++j)  // faces sharing the spoke (v, c_i)
         if (j != i && s.new_faces[j].b_id == s.new_faces[i].c_id && normals[i].dot(normals[j]) < cos_max_fold_)
           return false;
-      const FaceHandle outside = m_.opposite_face_handle(
-          m_.next_halfedge_handle(face_halfedge_from(s.survivors[i], s.new_faces[i].b_id)));
+      const FaceHandle outside = s.outside[i];
       if (outside.is_valid()) {
         Vec3 c[3];
         corners(outside, c);
@@ -479,13 +481,6 @@ class Engine {
       }
     }
     return true;
-  }
-
-  /// The halfedge of face f that ends at vertex id `to`.
-  HalfedgeHandle face_halfedge_from(FaceHandle f, int to) const {
-    for (auto he : m_.fh_range(f))
-      if (m_.to_vertex_handle(he).idx() == to) return he;
-    return m_.halfedge_handle(f);
   }
 
   // ---- point-cloud cost: after minus before (eq. 10-13) ----
