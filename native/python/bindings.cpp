@@ -305,7 +305,7 @@ PYBIND11_MODULE(_core, m) {
         {
           py::gil_scoped_release release;
           // Around a local origin, as simplify() does: keeps national-grid coordinates precise.
-          const Vec3 origin = bounding_box_centre(mesh.vertices);
+          const Vec3 origin = bounding_box(mesh.vertices).centre();
           translate(mesh.vertices, -origin);
           translate(cloud.points, -origin);
           const std::vector<int> point_face = associate(TriangleIndex(mesh.vertices, mesh.faces), cloud.points);

@@ -83,14 +83,13 @@ void validate(const PointCloud& cloud) {
                      std::to_string(cloud.points.size()) + " points");
 }
 
-Vec3 bounding_box_centre(const std::vector<Vec3>& points) {
-  if (points.empty()) return Vec3::Zero();
-  Vec3 lo = points.front(), hi = points.front();
+BoundingBox bounding_box(const std::vector<Vec3>& points) {
+  BoundingBox box;
   for (const Vec3& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    box.lo = box.lo.cwiseMin(p);
+    box.hi = box.hi.cwiseMax(p);
   }
-  return 0.5 * (lo + hi);
+  return box;
 }
 
 void translate(std::vector<Vec3>& points, const Vec3& offset) {

@@ -30,18 +30,11 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-struct Box {
-  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-  explicit Box(const std::vector<Vec3>& points) {
-    for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  }
-};
-
 /// A cloud in another coordinate system than the mesh would silently label
 /// everything from a few border faces: refuse it.
 void check_overlap(const std::vector<Vec3>& mesh_vertices, const std::vector<Vec3>& points) {
-  const Box box(mesh_vertices);
-  const Vec3 margin = Vec3::Constant(0.05 * (box.hi - box.lo).norm());
+  const BoundingBox box = bounding_box(mesh_vertices);
+  const Vec3 margin = Vec3::Constant(0.05 * box.diagonal());
   std::size_t near = 0;
   for (const Vec3& p : points)
     near += (p.array() >= (box.lo - margin).array()).all() && (p.array() <= (box.hi + margin).array()).all();
@@ -97,7 +90,7 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   Stopwatch clock;
 
   // Work around the bounding-box centre: national-grid coordinates keep their precision.
-  const Vec3 origin = bounding_box_centre(input.vertices);
+  const Vec3 origin = bounding_box(input.vertices).centre();
   Mesh mesh;
   mesh.vertices = input.vertices;
   mesh.faces = input.faces;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -61,9 +62,15 @@ void validate(const Mesh& mesh);
 /// a label (or instance) array of the wrong length.
 void validate(const PointCloud& cloud);
 
-/// Centre of the bounding box: the local origin all computation is done around,
-/// so that national-grid coordinates (x ~ 6.5e5, y ~ 6.9e6) keep their precision.
-Vec3 bounding_box_centre(const std::vector<Vec3>& points);
+struct BoundingBox {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  /// The local origin all computation is done around, so that national-grid
+  /// coordinates (x ~ 6.5e5, y ~ 6.9e6) keep their precision.
+  Vec3 centre() const { return 0.5 * (lo + hi); }
+  double diagonal() const { return (hi - lo).norm(); }
+};
+/// Of no point: lo = +inf, hi = -inf.
+BoundingBox bounding_box(const std::vector<Vec3>& points);
 void translate(std::vector<Vec3>& points, const Vec3& offset);
 
 }  // namespace semcollapse
