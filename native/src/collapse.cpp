@@ -1,5 +1,6 @@
 #include "semcollapse/collapse.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <queue>
@@ -45,6 +46,7 @@ struct Scratch {
   std::vector<char> svm_side;
   DirectSearchProblem search;
   StarCosts costs;
+  int mislabel_change = 0;  ///< of the chosen placement (point_cost_change)
 };
 
 struct QueueEntry {
@@ -226,21 +228,59 @@ class Engine {
       if (m_.status(f).deleted()) continue;
       Vec3 c[3];
       corners(f, c);
-      for (int p : m_.property(face_points_, f))
+      std::vector<int> labels;
+      for (int p : m_.property(face_points_, f)) {
         point_sq_[p] = point_triangle_sq_distance(points[p], c[0], c[1], c[2]);
-      update_face_label(f);
+        labels.push_back((*cloud_.labels)[p]);
+      }
+      set_face_label(f, rule_.label(labels.data(), labels.size(), triangle_area(c[0], c[1], c[2])));
     }
+    fill_empty_faces();
   }
 
-  void update_face_label(FaceHandle f) {
-    thread_local std::vector<int> labels;
-    labels.clear();
-    for (int p : m_.property(face_points_, f)) labels.push_back((*cloud_.labels)[p]);
-    Vec3 c[3];
-    corners(f, c);
-    const int label = rule_.label(labels.data(), labels.size(), triangle_area(c[0], c[1], c[2]));
+  /// Sets a face's label and counts its points that do not carry it.
+  void set_face_label(FaceHandle f, int label) {
+    int wrong = 0;
+    for (int p : m_.property(face_points_, f)) wrong += (*cloud_.labels)[p] != label;
     face_label_[f.idx()] = label;
-    face_mislabeled_[f.idx()] = LabelRule::mislabeled(labels.data(), labels.size(), label);
+    face_mislabeled_[f.idx()] = wrong;
+  }
+
+  /// Empty faces too small to expect a point take the label sharing most edge
+  /// length with them, in rounds, as in the final labeling; the collapses keep
+  /// this up in the faces they create (StarCosts).
+  void fill_empty_faces() {
+    std::vector<FaceHandle> waiting;
+    for (auto f : m_.faces())
+      if (!m_.status(f).deleted() && face_label_[f.idx()] == kNoLabel) waiting.push_back(f);
+    std::vector<std::pair<FaceHandle, int>> filled;
+    std::vector<std::pair<int, double>> shared;
+    do {
+      filled.clear();
+      for (FaceHandle f : waiting) {
+        shared.clear();
+        for (auto he : m_.fh_range(f)) {
+          const FaceHandle g = m_.opposite_face_handle(he);
+          const int label = g.is_valid() ? face_label_[g.idx()] : kNoLabel;
+          if (label == kNoLabel || label == kUnknown) continue;
+          const double length = m_.calc_edge_length(he);
+          auto it = std::find_if(shared.begin(), shared.end(), [&](const auto& s) { return s.first == label; });
+          if (it == shared.end())
+            shared.emplace_back(label, length);
+          else
+            it->second += length;
+        }
+        if (shared.empty()) continue;
+        auto best = shared.begin();
+        for (auto it = shared.begin(); it != shared.end(); ++it)
+          if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
+        filled.emplace_back(f, best->first);
+      }
+      for (const auto& [f, label] : filled) face_label_[f.idx()] = label;
+      waiting.erase(std::remove_if(waiting.begin(), waiting.end(),
+                                   [&](FaceHandle f) { return face_label_[f.idx()] != kNoLabel; }),
+                    waiting.end());
+    } while (!filled.empty());
   }
 
   void corners(FaceHandle f, Vec3 c[3]) const {
@@ -277,6 +317,7 @@ class Engine {
 
   Candidate evaluate(EdgeHandle e, Scratch& s) const {
     Candidate c;
+    s.mislabel_change = 0;
     if (m_.status(e).deleted()) return c;
     c.halfedge = m_.halfedge_handle(e, 0);
     if (!collapse_ok(m_, c.halfedge)) {
@@ -293,13 +334,27 @@ class Engine {
     add_boundary_optimisation(ls, star, params_.lambda4);
     add_triangle_shape(ls, star, params_.lambda5);
     if (segmentation_) add_segmentation_objectives(c.halfedge, ls, s);
-    c.position = ls.solve();
-    if (!placement_is_legal(c.position, s)) return c;
-
-    c.legal = true;
-    c.cost = params_.delta * ls.residual(c.position);
-    if (with_points_) c.cost += point_cost_change(c.position, s);
+    consider(ls.solve(), ls, s, c);
+    // Where that placement mislabels points (a label corner the planes miss, a
+    // direct search gone astray), the endpoints and the midpoint may do better.
+    if (c.legal && s.mislabel_change > 0)
+      for (const Vec3& x : {s.star.v0, s.star.v1, Vec3(0.5 * (s.star.v0 + s.star.v1))}) consider(x, ls, s, c);
     return c;
+  }
+
+  /// Takes placement x for candidate c when it is legal and cheaper.
+  void consider(const Vec3& x, const LeastSquares& ls, Scratch& s, Candidate& c) const {
+    if (!placement_is_legal(x, s)) return;
+    const int mislabel_change = s.mislabel_change;
+    double cost = params_.delta * ls.residual(x);
+    if (with_points_) cost += point_cost_change(x, s);
+    if (c.legal && cost >= c.cost) {
+      s.mislabel_change = mislabel_change;
+      return;
+    }
+    c.legal = true;
+    c.cost = cost;
+    c.position = x;
   }
 
   void gather_star(HalfedgeHandle h, Scratch& s) const {
@@ -380,9 +435,9 @@ class Engine {
     add_contour_points(ls, s.contour, params_.lambda7);
 
     s.labels.clear();
-    for (FaceHandle f : s.faces) {
+    for (FaceHandle f : s.faces) {  // the labels of the faces that hold points
       const int l = face_label_[f.idx()];
-      if (l != kNoLabel && l != kUnknown && !contains(s.labels, l)) s.labels.push_back(l);
+      if (l != kUnknown && !m_.property(face_points_, f).empty() && !contains(s.labels, l)) s.labels.push_back(l);
     }
     if (s.labels.size() < 2 || params_.lambda6 == 0) return;
     if (!fit_label_planes(s) && params_.direct_search) search_placement(s);
@@ -497,6 +552,7 @@ class Engine {
       }
     }
     const StarState after = s.costs.evaluate(v, s.new_faces, s.points, *cloud_.points, *cloud_.labels, rule_);
+    s.mislabel_change = after.mislabeled - before.mislabeled;
     return params_.alpha * (after.sq_distance - before.sq_distance) +
            params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour);
   }
@@ -520,7 +576,7 @@ class Engine {
       m_.property(face_points_, s.survivors[s.costs.assignment()[i]]).push_back(s.points[i]);
       point_sq_[s.points[i]] = s.costs.sq_distances()[i];
     }
-    for (FaceHandle f : s.survivors) update_face_label(f);
+    for (std::size_t k = 0; k < s.survivors.size(); ++k) set_face_label(s.survivors[k], s.costs.face_labels()[k]);
     return kept;
   }
 
@@ -536,7 +592,7 @@ class Engine {
 
   LabelRule rule_;
   std::vector<double> point_sq_;     ///< squared distance of each point to its face
-  std::vector<int> face_label_;      ///< majority label of each face, kNoLabel when empty
+  std::vector<int> face_label_;      ///< label of each face (LabelRule, then filled from neighbours)
   std::vector<int> face_mislabeled_;
 
   std::vector<Scratch> scratch_;

@@ -79,6 +79,7 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
     face_labels_[f] = rule.label(scratch_labels_.data(), scratch_labels_.size(), area);
     state.mislabeled += LabelRule::mislabeled(scratch_labels_.data(), scratch_labels_.size(), face_labels_[f]);
   }
+  fill_empty_faces(v, faces);
 
   // Contour: link edges against the outside faces, spokes between new faces.
   auto differ = [](int a, int b) { return a != kNoLabel && b != kNoLabel && a != b; };
@@ -91,6 +92,42 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
         state.contour += (face.c - v).norm();
   }
   return state;
+}
+
+void StarCosts::fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces) {
+  auto valued = [](int label) { return label != kNoLabel && label != kUnknown; };
+  // Rounds over the labels known at each round's start, as the final labeling does.
+  for (bool changed = true; changed;) {
+    changed = false;
+    filled_ = face_labels_;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      if (face_labels_[f] != kNoLabel) continue;
+      const NewFace& face = faces[f];
+      shared_.clear();
+      auto vote = [&](int label, double length) {
+        if (!valued(label)) return;
+        for (auto& [l, total] : shared_)
+          if (l == label) {
+            total += length;
+            return;
+          }
+        shared_.emplace_back(label, length);
+      };
+      vote(face.outside_label, (face.c - face.b).norm());
+      for (std::size_t g = 0; g < faces.size(); ++g) {
+        if (g == f) continue;
+        if (faces[g].c_id == face.b_id) vote(face_labels_[g], (face.b - v).norm());
+        if (faces[g].b_id == face.c_id) vote(face_labels_[g], (face.c - v).norm());
+      }
+      if (shared_.empty()) continue;
+      auto best = shared_.begin();
+      for (auto it = shared_.begin(); it != shared_.end(); ++it)
+        if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
+      filled_[f] = best->first;
+      changed = true;
+    }
+    face_labels_.swap(filled_);
+  }
 }
 
 }  // namespace semcollapse

@@ -3,14 +3,15 @@
 #pragma once
 
 #include <climits>
+#include <utility>
 #include <vector>
 
 #include "mesh.hpp"
 
 namespace semcollapse {
 
-/// Label of an empty face too small to expect a point: it neither mislabels
-/// nor makes contour (the final labeling fills it from its neighbours).
+/// Label of an empty face too small to expect a point, until its neighbours
+/// give it theirs (as the final labeling does); it never mislabels.
 constexpr int kNoLabel = INT_MIN;
 /// Label of a face with too few points for its area: all its points count as mislabeled.
 constexpr int kUnknown = INT_MIN + 1;
@@ -49,7 +50,9 @@ int majority_label(const int* labels, std::size_t count);
 class StarCosts {
  public:
   /// Associates each point to its nearest new face and returns the state after
-  /// the collapse. `assignment()` and `face_labels()` then hold the result.
+  /// the collapse. `assignment()` and `face_labels()` then hold the result; an
+  /// empty new face too small to expect a point takes the label sharing most edge
+  /// length with it among its outside face and the new faces beside it.
   StarState evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
                      const std::vector<Vec3>& points, const std::vector<int>& labels, const LabelRule& rule);
   const std::vector<int>& assignment() const { return assignment_; }    ///< new face of each point
@@ -61,7 +64,10 @@ class StarCosts {
     Vec3 centre;
     double radius;
   };
-  std::vector<int> assignment_, face_labels_, scratch_labels_;
+  void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces);
+
+  std::vector<int> assignment_, face_labels_, filled_, scratch_labels_;
+  std::vector<std::pair<int, double>> shared_;
   std::vector<double> sq_, gaps_;
   std::vector<Sphere> bounds_;
 };
