@@ -1,0 +1,114 @@
+// Point-cloud costs of the faces a collapse would create (StarCosts).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "semcollapse/costs.hpp"
+
+using namespace semcollapse;
+
+namespace {
+
+// Four new faces (v, L[k], L[k+1]) around v = 0 in the z = 0 plane, one per
+// quadrant: face 0 is (+x, +y), 1 is (-x, +y), 2 is (-x, -y), 3 is (+x, -y).
+struct Fan {
+  Vec3 v = Vec3::Zero();
+  std::vector<NewFace> faces;
+  std::vector<Vec3> points;
+  std::vector<int> labels;
+  std::vector<int> ids;
+
+  explicit Fan(const int (&outside)[4]) {
+    const Vec3 link[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+    for (int k = 0; k < 4; ++k) {
+      NewFace f;
+      f.b = link[k];
+      f.c = link[(k + 1) % 4];
+      f.b_id = k;
+      f.c_id = (k + 1) % 4;
+      f.outside_label = outside[k];
+      faces.push_back(f);
+    }
+  }
+  void add(double x, double y, int label) {
+    ids.push_back(static_cast<int>(points.size()));
+    points.push_back({x, y, 0.01});
+    labels.push_back(label);
+  }
+  StarState evaluate(StarCosts& costs) const {
+    // One point per unit area: each face (area 0.5) expects half a point, so an
+    // empty one is too small to be unknown and takes its neighbours' label.
+    return costs.evaluate(v, faces, ids, points, labels, LabelRule{1.0, 0.1});
+  }
+};
+
+}  // namespace
+
+TEST(Costs, PointsGoToTheirNearestNewFace) {
+  Fan fan({1, 1, 1, 1});
+  fan.add(0.3, 0.3, 1);
+  fan.add(-0.3, 0.3, 1);
+  fan.add(-0.3, -0.3, 2);
+  fan.add(0.3, -0.3, 1);
+  StarCosts costs;
+  const StarState s = fan.evaluate(costs);
+  EXPECT_EQ(costs.assignment(), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_NEAR(s.sq_distance, 4 * 0.01 * 0.01, 1e-15);
+  EXPECT_EQ(s.mislabeled, 0);
+  EXPECT_EQ(costs.face_labels()[2], 2);
+}
+
+TEST(Costs, MixedFaceCountsItsMinority) {
+  Fan fan({1, 1, 1, 1});
+  fan.add(0.3, 0.3, 1);
+  fan.add(0.2, 0.4, 1);
+  fan.add(0.4, 0.2, 2);
+  StarCosts costs;
+  EXPECT_EQ(fan.evaluate(costs).mislabeled, 1);
+  EXPECT_EQ(costs.face_labels()[0], 1);
+}
+
+TEST(Costs, EmptySmallFaceTakesItsNeighboursLabelAndMakesNoContour) {
+  Fan fan({1, 1, 1, 1});
+  fan.add(0.3, 0.3, 1);
+  fan.add(-0.3, 0.3, 1);
+  fan.add(0.3, -0.3, 1);  // face 2 stays empty
+  StarCosts costs;
+  const StarState s = fan.evaluate(costs);
+  EXPECT_EQ(costs.face_labels()[2], 1);
+  EXPECT_EQ(s.contour, 0);
+}
+
+TEST(Costs, EmptyFaceTakesTheLabelSharingMostEdgeLength) {
+  // Face 2 borders label 1 along its spoke to face 1 (length 1) and label 2 along
+  // its spoke to face 3 (length 1) and its outside edge (length sqrt 2).
+  Fan fan({1, 1, 2, 2});
+  fan.add(0.3, 0.3, 1);
+  fan.add(-0.3, 0.3, 1);
+  fan.add(0.3, -0.3, 2);
+  StarCosts costs;
+  const StarState s = fan.evaluate(costs);
+  EXPECT_EQ(costs.face_labels()[2], 2);
+  // The contour runs along the spokes between faces 0 | 3 and 1 | 2.
+  EXPECT_NEAR(s.contour, 2.0, 1e-12);
+}
+
+TEST(Costs, ContourCountsOutsideEdgesOfAnotherLabel) {
+  Fan fan({2, 1, 1, 1});
+  fan.add(0.3, 0.3, 1);
+  fan.add(-0.3, 0.3, 1);
+  fan.add(-0.3, -0.3, 1);
+  fan.add(0.3, -0.3, 1);
+  StarCosts costs;
+  EXPECT_NEAR(fan.evaluate(costs).contour, std::sqrt(2.0), 1e-12);
+}
+
+TEST(Costs, UnknownFaceMislabelsAllItsPoints) {
+  Fan fan({1, 1, 1, 1});
+  fan.add(0.3, 0.3, 1);
+  StarCosts costs;
+  // 1000 points per unit area expected: one point in a face of area 0.5 is far below a tenth.
+  const StarState s = costs.evaluate(fan.v, fan.faces, fan.ids, fan.points, fan.labels, LabelRule{1000.0, 0.1});
+  EXPECT_EQ(costs.face_labels()[0], kUnknown);
+  EXPECT_EQ(s.mislabeled, 1);
+}
