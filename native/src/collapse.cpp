@@ -46,7 +46,7 @@ struct Scratch {
   std::vector<char> svm_side;
   DirectSearchProblem search;
   StarCosts costs;
-  int mislabel_change = 0;  ///< of the chosen placement (point_cost_change)
+  int mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
 };
 
 struct QueueEntry {
@@ -254,27 +254,16 @@ class Engine {
     for (auto f : m_.faces())
       if (!m_.status(f).deleted() && face_label_[f.idx()] == kNoLabel) waiting.push_back(f);
     std::vector<std::pair<FaceHandle, int>> filled;
-    std::vector<std::pair<int, double>> shared;
+    LengthVote vote;
     do {
       filled.clear();
       for (FaceHandle f : waiting) {
-        shared.clear();
+        vote.clear();
         for (auto he : m_.fh_range(f)) {
           const FaceHandle g = m_.opposite_face_handle(he);
-          const int label = g.is_valid() ? face_label_[g.idx()] : kNoLabel;
-          if (label == kNoLabel || label == kUnknown) continue;
-          const double length = m_.calc_edge_length(he);
-          auto it = std::find_if(shared.begin(), shared.end(), [&](const auto& s) { return s.first == label; });
-          if (it == shared.end())
-            shared.emplace_back(label, length);
-          else
-            it->second += length;
+          if (g.is_valid()) vote.add(face_label_[g.idx()], m_.calc_edge_length(he));
         }
-        if (shared.empty()) continue;
-        auto best = shared.begin();
-        for (auto it = shared.begin(); it != shared.end(); ++it)
-          if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
-        filled.emplace_back(f, best->first);
+        if (!vote.empty()) filled.emplace_back(f, vote.winner());
       }
       for (const auto& [f, label] : filled) face_label_[f.idx()] = label;
       waiting.erase(std::remove_if(waiting.begin(), waiting.end(),
@@ -317,7 +306,6 @@ class Engine {
 
   Candidate evaluate(EdgeHandle e, Scratch& s) const {
     Candidate c;
-    s.mislabel_change = 0;
     if (m_.status(e).deleted()) return c;
     c.halfedge = m_.halfedge_handle(e, 0);
     if (!collapse_ok(m_, c.halfedge)) {
@@ -335,9 +323,10 @@ class Engine {
     add_triangle_shape(ls, star, params_.lambda5);
     if (segmentation_) add_segmentation_objectives(c.halfedge, ls, s);
     consider(ls.solve(), ls, s, c);
-    // Where that placement mislabels points (a label corner the planes miss, a
-    // direct search gone astray), the endpoints and the midpoint may do better.
-    if (c.legal && s.mislabel_change > 0)
+    // Not in the paper: where that placement mislabels points (a label corner a
+    // single plane misses, a direct search gone astray), the endpoints and the
+    // midpoint may do better.
+    if (with_points_ && c.legal && s.mislabel_change > 0)
       for (const Vec3& x : {s.star.v0, s.star.v1, Vec3(0.5 * (s.star.v0 + s.star.v1))}) consider(x, ls, s, c);
     return c;
   }
@@ -345,13 +334,9 @@ class Engine {
   /// Takes placement x for candidate c when it is legal and cheaper.
   void consider(const Vec3& x, const LeastSquares& ls, Scratch& s, Candidate& c) const {
     if (!placement_is_legal(x, s)) return;
-    const int mislabel_change = s.mislabel_change;
     double cost = params_.delta * ls.residual(x);
     if (with_points_) cost += point_cost_change(x, s);
-    if (c.legal && cost >= c.cost) {
-      s.mislabel_change = mislabel_change;
-      return;
-    }
+    if (c.legal && cost >= c.cost) return;
     c.legal = true;
     c.cost = cost;
     c.position = x;

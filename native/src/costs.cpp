@@ -34,6 +34,23 @@ int LabelRule::mislabeled(const int* labels, std::size_t count, int label) {
   return wrong;
 }
 
+void LengthVote::add(int label, double length) {
+  if (label == kNoLabel || label == kUnknown) return;
+  for (auto& [l, total] : votes_)
+    if (l == label) {
+      total += length;
+      return;
+    }
+  votes_.emplace_back(label, length);
+}
+
+int LengthVote::winner() const {
+  auto best = votes_.begin();
+  for (auto it = votes_.begin(); it != votes_.end(); ++it)
+    if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
+  return best->first;
+}
+
 StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
                               const std::vector<Vec3>& points, const std::vector<int>& labels,
                               const LabelRule& rule) {
@@ -95,7 +112,6 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
 }
 
 void StarCosts::fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces) {
-  auto valued = [](int label) { return label != kNoLabel && label != kUnknown; };
   // Rounds over the labels known at each round's start, as the final labeling does.
   for (bool changed = true; changed;) {
     changed = false;
@@ -103,27 +119,15 @@ void StarCosts::fill_empty_faces(const Vec3& v, const std::vector<NewFace>& face
     for (std::size_t f = 0; f < faces.size(); ++f) {
       if (face_labels_[f] != kNoLabel) continue;
       const NewFace& face = faces[f];
-      shared_.clear();
-      auto vote = [&](int label, double length) {
-        if (!valued(label)) return;
-        for (auto& [l, total] : shared_)
-          if (l == label) {
-            total += length;
-            return;
-          }
-        shared_.emplace_back(label, length);
-      };
-      vote(face.outside_label, (face.c - face.b).norm());
+      vote_.clear();
+      vote_.add(face.outside_label, (face.c - face.b).norm());
       for (std::size_t g = 0; g < faces.size(); ++g) {
         if (g == f) continue;
-        if (faces[g].c_id == face.b_id) vote(face_labels_[g], (face.b - v).norm());
-        if (faces[g].b_id == face.c_id) vote(face_labels_[g], (face.c - v).norm());
+        if (faces[g].c_id == face.b_id) vote_.add(face_labels_[g], (face.b - v).norm());
+        if (faces[g].b_id == face.c_id) vote_.add(face_labels_[g], (face.c - v).norm());
       }
-      if (shared_.empty()) continue;
-      auto best = shared_.begin();
-      for (auto it = shared_.begin(); it != shared_.end(); ++it)
-        if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
-      filled_[f] = best->first;
+      if (vote_.empty()) continue;
+      filled_[f] = vote_.winner();
       changed = true;
     }
     face_labels_.swap(filled_);

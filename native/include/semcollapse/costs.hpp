@@ -30,6 +30,20 @@ struct LabelRule {
   static int mislabeled(const int* labels, std::size_t count, int label);
 };
 
+/// Votes, weighted by shared edge length, for the label of an empty face too small
+/// to expect a point; only real labels vote (not kNoLabel or kUnknown).
+class LengthVote {
+ public:
+  void clear() { votes_.clear(); }
+  void add(int label, double length);
+  bool empty() const { return votes_.empty(); }
+  /// The label with the most length; ties go to the smallest label.
+  int winner() const;
+
+ private:
+  std::vector<std::pair<int, double>> votes_;  // a handful of labels: a vector beats a map
+};
+
 /// A face (v, b, c) the collapse would create, v the new vertex.
 struct NewFace {
   Vec3 b, c;
@@ -67,7 +81,7 @@ class StarCosts {
   void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces);
 
   std::vector<int> assignment_, face_labels_, filled_, scratch_labels_;
-  std::vector<std::pair<int, double>> shared_;
+  LengthVote vote_;
   std::vector<double> sq_, gaps_;
   std::vector<Sphere> bounds_;
 };
