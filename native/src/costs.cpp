@@ -86,15 +86,20 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
     state.sq_distance += best;
   }
 
-  // Majority label of each new face from the points it received.
+  // Majority label of each new face from the points it received, the labels
+  // grouped by face (a counting sort) so that each face reads its own slice.
+  offsets_.assign(faces.size() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++offsets_[assignment_[i] + 1];
+  for (std::size_t f = 0; f < faces.size(); ++f) offsets_[f + 1] += offsets_[f];
+  scratch_labels_.resize(n);
+  cursor_.assign(offsets_.begin(), offsets_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) scratch_labels_[cursor_[assignment_[i]]++] = labels[point_ids[i]];
   face_labels_.assign(faces.size(), kNoLabel);
   for (std::size_t f = 0; f < faces.size(); ++f) {
-    scratch_labels_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-      if (assignment_[i] == static_cast<int>(f)) scratch_labels_.push_back(labels[point_ids[i]]);
-    const double area = triangle_area(v, faces[f].b, faces[f].c);
-    face_labels_[f] = rule.label(scratch_labels_.data(), scratch_labels_.size(), area);
-    state.mislabeled += LabelRule::mislabeled(scratch_labels_.data(), scratch_labels_.size(), face_labels_[f]);
+    const int* face_labels = scratch_labels_.data() + offsets_[f];
+    const std::size_t count = offsets_[f + 1] - offsets_[f];
+    face_labels_[f] = rule.label(face_labels, count, triangle_area(v, faces[f].b, faces[f].c));
+    state.mislabeled += LabelRule::mislabeled(face_labels, count, face_labels_[f]);
   }
   fill_empty_faces(v, faces);
 

@@ -81,6 +81,7 @@ class StarCosts {
   void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces);
 
   std::vector<int> assignment_, face_labels_, filled_, scratch_labels_;
+  std::vector<std::size_t> offsets_, cursor_;
   LengthVote vote_;
   std::vector<double> sq_, gaps_;
   std::vector<Sphere> bounds_;
