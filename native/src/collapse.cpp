@@ -46,6 +46,7 @@ struct Scratch {
   std::vector<char> svm_side;
   DirectSearchProblem search;
   StarCosts costs;
+  StarState before;         ///< of the star as it is (point_cost_change compares to it)
   int mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
 };
 
@@ -224,11 +225,12 @@ class Engine {
     point_sq_.assign(points.size(), 0);
     face_label_.assign(m_.n_faces(), kNoLabel);
     face_mislabeled_.assign(m_.n_faces(), 0);
+    std::vector<int> labels;
     for (auto f : m_.faces()) {
       if (m_.status(f).deleted()) continue;
       Vec3 c[3];
       corners(f, c);
-      std::vector<int> labels;
+      labels.clear();
       for (int p : m_.property(face_points_, f)) {
         point_sq_[p] = point_triangle_sq_distance(points[p], c[0], c[1], c[2]);
         labels.push_back((*cloud_.labels)[p]);
@@ -322,24 +324,29 @@ class Engine {
     add_boundary_optimisation(ls, star, params_.lambda4);
     add_triangle_shape(ls, star, params_.lambda5);
     if (segmentation_) add_segmentation_objectives(c.halfedge, ls, s);
-    consider(ls.solve(), ls, s, c);
+    c.position = ls.solve();
+    if (!placement_is_legal(c.position, s)) return c;
+
+    c.legal = true;
+    if (with_points_) s.before = star_state(s);
+    c.cost = placement_cost(c.position, ls, s);
     // Not in the paper: where that placement mislabels points (a label corner a
     // single plane misses, a direct search gone astray), the endpoints and the
     // midpoint may do better.
-    if (with_points_ && c.legal && s.mislabel_change > 0)
-      for (const Vec3& x : {s.star.v0, s.star.v1, Vec3(0.5 * (s.star.v0 + s.star.v1))}) consider(x, ls, s, c);
+    if (with_points_ && s.mislabel_change > 0)
+      for (const Vec3& x : {s.star.v0, s.star.v1, Vec3(0.5 * (s.star.v0 + s.star.v1))}) {
+        if (!placement_is_legal(x, s)) continue;
+        const double cost = placement_cost(x, ls, s);
+        if (cost < c.cost) c.cost = cost, c.position = x;
+      }
     return c;
   }
 
-  /// Takes placement x for candidate c when it is legal and cheaper.
-  void consider(const Vec3& x, const LeastSquares& ls, Scratch& s, Candidate& c) const {
-    if (!placement_is_legal(x, s)) return;
+  /// Eq. 13 for placement x; the point-cloud part needs s.before.
+  double placement_cost(const Vec3& x, const LeastSquares& ls, Scratch& s) const {
     double cost = params_.delta * ls.residual(x);
     if (with_points_) cost += point_cost_change(x, s);
-    if (c.legal && cost >= c.cost) return;
-    c.legal = true;
-    c.cost = cost;
-    c.position = x;
+    return cost;
   }
 
   void gather_star(HalfedgeHandle h, Scratch& s) const {
@@ -525,7 +532,8 @@ class Engine {
 
   // ---- point-cloud cost: after minus before (eq. 10-13) ----
 
-  double point_cost_change(const Vec3& v, Scratch& s) const {
+  /// C_g, C_s and C_c of the star before the collapse.
+  StarState star_state(const Scratch& s) const {
     StarState before;
     for (int p : s.points) before.sq_distance += point_sq_[p];
     for (FaceHandle f : s.faces) {
@@ -536,6 +544,11 @@ class Engine {
         if (on_contour(he)) before.contour += m_.calc_edge_length(he);
       }
     }
+    return before;
+  }
+
+  double point_cost_change(const Vec3& v, Scratch& s) const {
+    const StarState& before = s.before;
     const StarState after = s.costs.evaluate(v, s.new_faces, s.points, *cloud_.points, *cloud_.labels, rule_);
     s.mislabel_change = after.mislabeled - before.mislabeled;
     return params_.alpha * (after.sq_distance - before.sq_distance) +
