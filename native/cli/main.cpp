@@ -376,6 +376,7 @@ void print_summary(const sc::Mesh& input, const sc::Result& result, const std::s
   std::snprintf(times, sizeof times, "association %.2f, division %.2f, collapse %.2f, labeling %.2f, total %.2f",
                 s.seconds_association, s.seconds_division, s.seconds_collapse, s.seconds_labeling, seconds);
   std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n"
+            << "support:   " << s.unsupported_labels << " point labels outvoted by their neighbours\n"
             << "division:  " << s.faces_after_division << " faces (" << s.faces_divided << " divided, "
             << s.mixed_faces_left << " still mixed)\n"
             << "output:    " << result.mesh.faces.size() << " faces, " << sc::count_edges(result.mesh) << " edges -> "

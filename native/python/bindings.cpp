@@ -195,6 +195,7 @@ void bind_classes(py::module_& m) {
 py::dict stats_dict(const RunStats& s) {
   py::dict d;
   d["input_faces"] = s.input_faces;
+  d["unsupported_labels"] = s.unsupported_labels;
   d["faces_after_division"] = s.faces_after_division;
   d["faces_divided"] = s.faces_divided;
   d["mixed_faces_left"] = s.mixed_faces_left;

@@ -3,12 +3,14 @@
 
 #include <vector>
 
-#include "semcollapse/mesh.hpp"
+#include "neighbours.hpp"
 
 namespace semcollapse {
 
-/// One flag per point (nanoflann kd-tree, parallel).
-/// On `threads` workers (0: every core).
+/// One flag per point of `neighbourhoods`: some neighbour's label differs from its own.
+std::vector<char> find_edge_points(const Neighbourhoods& neighbourhoods, const std::vector<int>& labels);
+
+/// The same, building the k-nearest-neighbour neighbourhoods on `threads` workers (0: every core).
 std::vector<char> find_edge_points(const std::vector<Vec3>& points, const std::vector<int>& labels, int k,
                                    int threads = 0);
 

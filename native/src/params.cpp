@@ -80,6 +80,8 @@ void Params::validate() const {
   require(svm_c > 0 && std::isfinite(svm_c), "svm_c must be > 0");
   require(svm_max_error >= 0 && svm_max_error <= 1, "svm_max_error must be in [0, 1]");
   require(edge_point_neighbours >= 1, "edge_point_neighbours must be >= 1");
+  require(label_support >= 0 && label_support <= edge_point_neighbours,
+          "label_support must be between 0 and edge_point_neighbours (" + std::to_string(edge_point_neighbours) + ")");
   require(max_fold_angle > 0 && max_fold_angle <= 180, "max_fold_angle must be in (0, 180] degrees");
   require(division_angle >= 0 && division_angle < 90, "division_angle must be in [0, 90) degrees");
   require(max_division_rounds >= 0, "max_division_rounds must be >= 0");

@@ -9,6 +9,7 @@
 #include "collapse.hpp"
 #include "division.hpp"
 #include "edge_points.hpp"
+#include "label_support.hpp"
 #include "semcollapse/errors.hpp"
 #include "labeling.hpp"
 #include "trimesh.hpp"
@@ -164,19 +165,27 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   translate(mesh.vertices, -origin);
   const PointCloud points = local_cloud(cloud, origin, params);
   check_overlap(mesh, points.points);
-  const std::vector<int> values = boundary_values(points.labels, points.instances, params.boundaries);
   std::vector<int> input_vertex;
   TriMesh tri = to_trimesh(mesh, &input_vertex);  // face i of `mesh` is face handle i of `tri`
   const std::vector<char> locks = vertex_locks(tri, input_vertex, locked, params.lock_border);
 
   progress->set(Phase::Association, 0);
-  LabeledFaces labeled(points.points, values);
+  // What the mesh follows (division, costs, SVM planes, the collapse's labels): the
+  // boundary values where the neighbourhood supports them. The final labels and the
+  // metrics keep the labels as given.
+  std::vector<int> values = boundary_values(points.labels, points.instances, params.boundaries);
   std::vector<char> svm_points;
   if (params.use_point_cloud) {
-    labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads));
-    svm_points = params.edge_points ? find_edge_points(points.points, values, params.edge_point_neighbours, params.threads)
-                                    : std::vector<char>(points.points.size(), 1);
+    if (params.label_support > 0 || params.edge_points) {
+      const Neighbourhoods neighbourhoods(points.points, params.edge_point_neighbours, params.threads);
+      values = supported_values(neighbourhoods, values, params.label_support, &stats.unsupported_labels);
+      if (params.edge_points) svm_points = find_edge_points(neighbourhoods, values);
+    }
+    if (!params.edge_points) svm_points.assign(points.points.size(), 1);
   }
+  LabeledFaces labeled(points.points, values);
+  if (params.use_point_cloud)
+    labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads));
   stats.seconds_association = clock.lap();
   progress->check();
 

@@ -29,6 +29,7 @@ class Params:
     svm_c: float
     svm_max_error: float
     edge_point_neighbours: int
+    label_support: int
     max_fold_angle: float
     division_angle: float
     max_division_rounds: int

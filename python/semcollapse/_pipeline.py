@@ -78,6 +78,8 @@ class RunStats(Record):
     """Counters and timings of one simplify() run."""
 
     input_faces: int
+    unsupported_labels: int
+    """Points whose label too few of their neighbours share: the mesh follows their neighbours' (label_support)."""
     faces_after_division: int
     faces_divided: int
     """Faces the initial division split (paper section 6)."""

@@ -12,6 +12,7 @@ namespace semcollapse {
 
 struct RunStats {
   std::size_t input_faces = 0;
+  std::size_t unsupported_labels = 0;  ///< points whose label their neighbours outvote (params.label_support)
   std::size_t faces_after_division = 0;
   std::size_t faces_divided = 0;       ///< faces the division split (section 6)
   std::size_t mixed_faces_left = 0;    ///< faces still holding several labels after the division
