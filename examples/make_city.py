@@ -59,9 +59,9 @@ def block_features(column, row):
         if clear and all(np.hypot(tx - t[0], ty - t[1]) > r + t[2] + 2 * REACH for t in trees):
             trees.append((tx, ty, r, h))
     ponds = []
-    tries = 40 if rng.random() < POND_CHANCE else 0
+    tries = 100 if rng.random() < POND_CHANCE else 0
     for _ in range(tries):
-        r = rng.uniform(4.0, 7.0)
+        r = rng.uniform(3.0, 6.0)
         px, py = rng.uniform(lo + r, hi - r, 2) + (x0, y0)
         clear = all(np.hypot(*building_frame(b, px, py)) > np.hypot(b[2], b[3]) / 2 + r + 2 * REACH for b in buildings)
         if clear and all(np.hypot(px - t[0], py - t[1]) > r + t[2] + 2 * REACH for t in trees):

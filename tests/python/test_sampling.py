@@ -81,3 +81,24 @@ def test_airborne_example_with_label_flips(tmp_path):
     # Walls hold most of a building's surface: seen from above, the class loses most of its points.
     uniform = sc.read_points(EXAMPLES / "data" / "city_points.ply")
     assert np.mean(clean.labels == 6) < 0.5 * np.mean(uniform.labels == 6)
+
+
+def test_airborne_city_with_label_flips(tmp_path):
+    """make_city.py --sampling airborne --label-flips: ponds return almost nothing, walls few
+    points, and the noise-free labels come along as true_label."""
+    args = [sys.executable, str(EXAMPLES / "make_city.py"), "120"]
+    subprocess.run(args + [str(tmp_path / "uniform")], capture_output=True, check=True)
+    subprocess.run(args + [str(tmp_path / "airborne"), "--sampling", "airborne", "--label-flips", "0.005"],
+                   capture_output=True, check=True)
+    uniform = sc.read_points(tmp_path / "uniform" / "city_points.ply")
+    noisy = sc.read_points(tmp_path / "airborne" / "city_points.ply")
+    clean = sc.read_points(tmp_path / "airborne" / "city_points.ply", label_property="true_label")
+    assert np.mean(noisy.labels != clean.labels) == pytest.approx(0.005, abs=1e-4)
+    assert sampling.ASPRS_WATER not in uniform.labels  # water is an airborne scene's class
+    import make_city
+
+    ponds = [p for features in make_city.City(120).features.values() for p in features[2]]
+    dry = 4 * sum(np.pi * r**2 for _, _, r in ponds)  # points they would return at 4 per m2
+    water = np.sum(clean.labels == sampling.ASPRS_WATER)
+    assert 0 < water < 0.25 * dry  # 2 % inside, the rim's faces (centre outside) at full density
+    assert np.mean(clean.labels == 6) < 0.5 * np.mean(uniform.labels == 6)  # walls seen from above
