@@ -7,10 +7,10 @@ import pytest
 SIMPLIFY_OPTIONS = [
     "--output", "--edges", "--ratio", "--max-cost", "--alpha", "--beta", "--gamma", "--delta",
     *[f"--lambda{i}" for i in range(1, 8)], "--svm-c", "--svm-max-error", "--edge-point-neighbours",
-    "--max-fold-angle", "--division-angle", "--max-division-rounds", "--min-occupancy", "--unknown-label",
-    "--point-fraction", "--boundaries", "--seed", "--threads", "--no-point-cloud", "--no-segmentation-placement",
-    "--no-direct-search", "--no-initial-division", "--no-edge-points", "--preset", "--label-property",
-    "--instance-property", "--classes", "--quiet", "--no-metrics",
+    "--label-support", "--max-fold-angle", "--division-angle", "--max-division-rounds", "--min-occupancy",
+    "--unknown-label", "--point-fraction", "--boundaries", "--seed", "--threads", "--no-point-cloud",
+    "--no-segmentation-placement", "--no-direct-search", "--no-initial-division", "--no-edge-points", "--preset",
+    "--label-property", "--instance-property", "--classes", "--quiet", "--no-metrics",
 ]
 PAPER_DEFAULTS = {"--alpha": "2", "--beta": "1", "--gamma": "0.01", "--delta": "0.01", "--lambda1": "10",
                   "--lambda2": "1", "--lambda3": "10", "--lambda4": "1", "--lambda5": "1e-05", "--lambda6": "1",
