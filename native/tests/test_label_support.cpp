@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "label_support.hpp"
+#include "semcollapse/errors.hpp"
 #include "semcollapse/pipeline.hpp"
 #include "synthetic.hpp"
 
@@ -120,4 +121,15 @@ TEST(LabelSupport, PipelineSpendsNoFacesOnScatteredWrongLabels) {
   EXPECT_LE(b.stats.unsupported_labels, 100u);  // and a few points of the boundary
   // Taken literally, each flip is a mixed face to divide; supported, only the line's faces are.
   EXPECT_GT(a.stats.faces_divided, 2 * b.stats.faces_divided);
+}
+
+TEST(LabelSupport, ParameterStaysWithinTheNeighbourhood) {
+  Params p;
+  p.target_edges = 10;
+  p.label_support = p.edge_point_neighbours;
+  EXPECT_NO_THROW(p.validate());
+  p.label_support = p.edge_point_neighbours + 1;
+  EXPECT_THROW(p.validate(), InputError);
+  p.label_support = -1;
+  EXPECT_THROW(p.validate(), InputError);
 }
