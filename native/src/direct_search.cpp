@@ -62,6 +62,9 @@ constexpr int kMaxMoves = 1000;           // safety bound on the cross-pattern m
 // Larger point sets are thinned to this many: the search costs points x faces x
 // candidates, and more points stop improving p* (docs/measurements.md, "Direct search").
 constexpr std::size_t kMaxPoints = 1000;
+// The points are binned so that a face visits only those near its bounding box.
+constexpr std::size_t kPointsPerCell = 4;
+constexpr int kMaxCellsPerAxis = 32;
 
 /// The problem in the tangent plane: 2-D link, points and compact labels, with
 /// the scratch the impurity needs, so that evaluating a candidate allocates nothing.
@@ -72,13 +75,16 @@ class Search {
     link_.reserve(problem.link.size());
     for (const auto& side : problem.link) link_.push_back({project(side[0]), project(side[1])});
     const std::size_t n = problem.points.size(), count = std::min(n, kMaxPoints);
-    points_.reserve(count);
-    labels_.reserve(count);
+    std::vector<Vec2> projected;
+    std::vector<int> labels;
+    projected.reserve(count);
+    labels.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {  // evenly spaced, so that every face keeps its share
       const std::size_t i = k * n / count;
-      points_.push_back(project(problem.points[i]));
-      labels_.push_back(label_index(problem.labels[i]));
+      projected.push_back(project(problem.points[i]));
+      labels.push_back(label_index(problem.labels[i]));
     }
+    bin_points(projected, labels);
     weights_.resize(link_.size() * distinct_.size());
   }
 
@@ -99,19 +105,28 @@ class Search {
     const std::size_t n_labels = distinct_.size();
     std::fill(weights_.begin(), weights_.end(), 0.0);
     const double width = kMembershipWidth * scale_;
+    // A point farther than the width from a face's bounding box is farther than that from
+    // the face: no membership. The box grows by a hair more, so that rounding in the
+    // distance cannot leave a membership the box test dropped.
+    const double reach = width * (1 + 1e-9);
     for (std::size_t f = 0; f < link_.size(); ++f) {
       const Vec2& a = link_[f][0];
       const Vec2& b = link_[f][1];
       const Line sides[3] = {{v, a}, {a, b}, {b, v}};
+      const Vec2 lo = v.cwiseMin(a).cwiseMin(b).array() - reach;
+      const Vec2 hi = v.cwiseMax(a).cwiseMax(b).array() + reach;
       double* face_weights = weights_.data() + f * n_labels;  // not &weights_[...]: empty without points
-      for (std::size_t i = 0; i < points_.size(); ++i) {
-        const Vec2& p = points_[i];
-        const double depth =
-            std::min({sides[0].signed_distance(p), sides[1].signed_distance(p), sides[2].signed_distance(p)});
-        if (depth <= -width) continue;  // beyond a side's line by the width: beyond the face
-        const double membership = depth >= 0 ? 1 : 1 - triangle_distance(p, v, a, b) / width;
-        if (membership > 0) face_weights[labels_[i]] += membership;
-      }
+      const int col0 = column(lo.x()), col1 = column(hi.x());
+      for (int r = row(lo.y()), last_row = row(hi.y()); r <= last_row; ++r)
+        for (std::size_t i = cell_start_[r * columns_ + col0], end = cell_start_[r * columns_ + col1 + 1]; i < end; ++i) {
+          const Vec2& p = points_[i];
+          if (p.x() < lo.x() || p.x() > hi.x() || p.y() < lo.y() || p.y() > hi.y()) continue;
+          const double depth =
+              std::min({sides[0].signed_distance(p), sides[1].signed_distance(p), sides[2].signed_distance(p)});
+          if (depth <= -width) continue;  // beyond a side's line by the width: beyond the face
+          const double membership = depth >= 0 ? 1 : 1 - triangle_distance(p, v, a, b) / width;
+          if (membership > 0) face_weights[labels_[i]] += membership;
+        }
     }
     double total = 0, mixed = 0;
     for (std::size_t f = 0; f < link_.size(); ++f) {
@@ -135,11 +150,52 @@ class Search {
     return static_cast<int>(distinct_.size()) - 1;
   }
 
+  // The points in a grid of cells over their bounding box, stored row by row and, within a
+  // row, cell by cell, so that the cells under a face's box are one run per row.
+  void bin_points(const std::vector<Vec2>& projected, const std::vector<int>& labels) {
+    grid_lo_ = Vec2::Zero();
+    Vec2 grid_hi = Vec2::Zero();
+    if (!projected.empty()) {
+      grid_lo_ = grid_hi = projected[0];
+      for (const Vec2& p : projected) grid_lo_ = grid_lo_.cwiseMin(p), grid_hi = grid_hi.cwiseMax(p);
+    }
+    // About kPointsPerCell points a cell; an axis without extent gets one cell.
+    const int side = std::clamp(static_cast<int>(std::sqrt(projected.size() / kPointsPerCell)), 1, kMaxCellsPerAxis);
+    const Vec2 extent = grid_hi - grid_lo_;
+    columns_ = extent.x() > 0 ? side : 1;
+    rows_ = extent.y() > 0 ? side : 1;
+    cell_scale_ = Vec2(extent.x() > 0 ? columns_ / extent.x() : 0, extent.y() > 0 ? rows_ / extent.y() : 0);
+    std::vector<int> cell(projected.size());
+    cell_start_.assign(static_cast<std::size_t>(rows_ * columns_) + 1, 0);
+    for (std::size_t i = 0; i < projected.size(); ++i) {
+      cell[i] = row(projected[i].y()) * columns_ + column(projected[i].x());
+      ++cell_start_[cell[i] + 1];
+    }
+    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+    std::vector<std::size_t> next(cell_start_.begin(), cell_start_.end() - 1);
+    points_.resize(projected.size());
+    labels_.resize(projected.size());
+    for (std::size_t i = 0; i < projected.size(); ++i) {  // counting sort: stable within a cell
+      const std::size_t slot = next[cell[i]]++;
+      points_[slot] = projected[i];
+      labels_[slot] = labels[i];
+    }
+  }
+  // Monotone in the coordinate and clamped to the grid, so that a box's cells hold every point in it.
+  int column(double x) const { return cell(x - grid_lo_.x(), cell_scale_.x(), columns_); }
+  int row(double y) const { return cell(y - grid_lo_.y(), cell_scale_.y(), rows_); }
+  static int cell(double offset, double per_unit, int cells) {
+    return static_cast<int>(std::clamp(offset * per_unit, 0.0, cells - 1.0));
+  }
+
   Vec3 origin_, u_, w_;
   double scale_;
   std::vector<std::array<Vec2, 2>> link_;
-  std::vector<Vec2> points_;
+  std::vector<Vec2> points_;   // cell by cell
   std::vector<int> labels_;    // index into distinct_
+  Vec2 grid_lo_, cell_scale_;  // cells per unit along u and w
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::size_t> cell_start_;  // first point of each cell, and the end
   std::vector<int> distinct_;  // the labels present
   std::vector<double> weights_;  // membership per (new face, label)
 };
@@ -182,11 +238,20 @@ Candidate grid_search(Search& search, const Vec2& start) {
 Candidate cross_search(Search& search, Candidate best) {
   double step = 0.5 * kGridSpacing * search.scale();
   const double final_step = kFinalStep * search.scale();
+  const Vec2 directions[4] = {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)};
+  // After a move, the direction back to the previous centre (to rounding), known to be worse.
+  int came_from = -1;
   for (int moves = 0; step >= final_step && moves < kMaxMoves; ++moves) {
     const Vec2 centre = best.position;
-    for (const Vec2& direction : {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)})
-      try_move(search, centre + step * direction, best);
+    int moved = -1;
+    for (int d = 0; d < 4; ++d) {
+      if (d == came_from) continue;
+      const double before = best.impurity;
+      try_move(search, centre + step * directions[d], best);
+      if (best.impurity < before) moved = d;
+    }
     if (best.position == centre) step *= 0.5;
+    came_from = best.position == centre ? -1 : moved ^ 1;  // 0 <-> 1, 2 <-> 3: the opposite direction
   }
   return best;
 }

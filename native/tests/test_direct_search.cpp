@@ -127,3 +127,19 @@ TEST(DirectSearch, StartsAlongTheEdgeWhenTheMidpointIsNotViable) {
   EXPECT_GT(result.best.x(), 0.5);
   EXPECT_LT(result.best.x(), 1.5);
 }
+
+TEST(DirectSearch, PointsWithoutExtentAreAllCounted) {
+  // Every point at one spot, half of each label: whichever faces hold them are half mixed,
+  // wherever v goes, so the impurity is one half (none when a point is lost).
+  DirectSearchProblem problem = corner_problem(0.1);
+  const std::size_t n = problem.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    problem.points[i] = Vec3(-0.5, 0.4, 0);
+    problem.labels[i] = i < n / 2 ? 1 : 2;
+  }
+  problem.points.resize(2 * (n / 2));
+  problem.labels.resize(2 * (n / 2));
+  const DirectSearchResult result = direct_search(problem);
+  ASSERT_TRUE(result.found);
+  EXPECT_DOUBLE_EQ(result.impurity, 0.5);
+}
