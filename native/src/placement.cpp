@@ -85,19 +85,27 @@ bool Placement::fit_label_planes(const Star& star, PlacementScratch& s) const {
   for (std::size_t k = 0; k < planes; ++k) {
     const int label = s.labels[k];
     for (bool svm_points_only : {true, false}) {  // edge points first; all points when one side has none
-      s.svm_points.clear();
-      s.svm_side.clear();
-      int positives = 0;
+      s.svm_key.clear();
+      std::size_t positives = 0;
       for (int p : star.points)
         if (contains(s.labels, labels[p]) && (!svm_points_only || svm_points_[p])) {
-          s.svm_points.push_back(labeled_->cloud()[p]);
-          s.svm_side.push_back(labels[p] == label);
+          s.svm_key.push_back(static_cast<std::uint32_t>(p) << 1 | (labels[p] == label));
           positives += labels[p] == label;
         }
-      if (positives > 0 && positives < static_cast<int>(s.svm_side.size())) break;
+      if (positives > 0 && positives < s.svm_key.size()) break;
     }
-    const PlaneFit fit = fit_separating_plane(s.svm_points, s.svm_side, params_.svm_c);
-    svm_fits_.fetch_add(1, std::memory_order_relaxed);
+    PlaneFit fit;
+    if (!fits_.find(s.svm_key, fit)) {
+      s.svm_points.clear();
+      s.svm_side.clear();
+      for (std::uint32_t id : s.svm_key) {
+        s.svm_points.push_back(labeled_->cloud()[id >> 1]);
+        s.svm_side.push_back(static_cast<char>(id & 1));
+      }
+      fit = fit_separating_plane(s.svm_points, s.svm_side, params_.svm_c);
+      svm_fits_.fetch_add(1, std::memory_order_relaxed);
+      fits_.insert(s.svm_key, fit);
+    }
     if (!fit.valid) {
       good = false;
       continue;

@@ -21,6 +21,7 @@ struct PlacementScratch {
   std::vector<int> labels;  ///< distinct labels of the star's faces that hold points
   std::vector<Plane> planes;
   std::vector<Vec3> contour;
+  PlaneFitCache::Key svm_key;  ///< the training set of a plane: point ids with their side
   std::vector<Vec3> svm_points;
   std::vector<char> svm_side;
   DirectSearchProblem search;
@@ -59,6 +60,9 @@ class Placement {
   const std::vector<char>& svm_points_;
   const Params& params_;
   const bool segmentation_;
+  mutable PlaneFitCache fits_;
+  /// svm_fits_ counts the fits made, not those the cache gave; with several threads two
+  /// may fit the same set at once, so the count may differ by a few from run to run.
   mutable std::atomic<std::size_t> svm_fits_{0}, direct_searches_{0};
 };
 

@@ -144,4 +144,27 @@ PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector
   return fit;
 }
 
+std::size_t PlaneFitCache::KeyHash::operator()(const Key& key) const {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the ids
+  for (std::uint32_t id : key) h = (h ^ id) * 1099511628211ull;
+  return static_cast<std::size_t>(h);
+}
+
+bool PlaneFitCache::find(const Key& key, PlaneFit& fit) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = fits_.find(key);
+  if (it == fits_.end()) return false;
+  fit = it->second;
+  return true;
+}
+
+void PlaneFitCache::insert(const Key& key, const PlaneFit& fit) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (ids_ + key.size() > kMaxIds) {
+    fits_.clear();
+    ids_ = 0;
+  }
+  if (fits_.emplace(key, fit).second) ids_ += key.size();
+}
+
 }  // namespace semcollapse

@@ -1,6 +1,9 @@
 // Separating planes between labels (paper section 4.3.1-4.3.2).
 #pragma once
 
+#include <cstdint>
+#include <mutex>
+#include <unordered_map>
 #include <vector>
 
 #include "semcollapse/mesh.hpp"
@@ -26,5 +29,28 @@ struct PlaneFit {
 /// changes while libsvm's time explodes on noisy labels). More than 300 points are
 /// thinned deterministically for training; error_fraction counts all of them.
 PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector<char>& positive, double c);
+
+/// Fits already made, by their training set, so that the same set is not fitted twice: an
+/// edge costed again while its star's labeled points stayed, or another edge over the same
+/// points in the same order. The key names each point in the order given to the fit (its
+/// index in a fixed cloud, shifted left by one) with its side in the low bit. A fit is a
+/// pure function of its key (the solver's path depends on the order, so the order is part
+/// of it), so a hit gives the plane a fit would: the cache changes no result, whichever
+/// thread filled it. Thread-safe; bounded: emptied when its keys hold more than kMaxIds points.
+class PlaneFitCache {
+ public:
+  using Key = std::vector<std::uint32_t>;
+  bool find(const Key& key, PlaneFit& fit) const;
+  void insert(const Key& key, const PlaneFit& fit);
+
+ private:
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const;
+  };
+  static constexpr std::size_t kMaxIds = std::size_t(1) << 22;  // about 16 MB of keys
+  mutable std::mutex mutex_;
+  std::unordered_map<Key, PlaneFit, KeyHash> fits_;
+  std::size_t ids_ = 0;
+};
 
 }  // namespace semcollapse

@@ -113,3 +113,23 @@ TEST(Svm, ConcurrentFitsMatchSerialOnes) {
     EXPECT_EQ(parallel[i].plane.offset, serial[i].plane.offset);
   }
 }
+
+TEST(PlaneFitCache, GivesBackTheFitOfTheSameSetInTheSameOrderOnly) {
+  PlaneFitCache cache;
+  PlaneFit fit;
+  fit.valid = true;
+  fit.plane = {Vec3::UnitX(), 0.25};
+  fit.error_fraction = 0.125;
+  const PlaneFitCache::Key key = {7 << 1 | 1, 3 << 1, 12 << 1 | 1};
+  PlaneFit found;
+  EXPECT_FALSE(cache.find(key, found));
+  cache.insert(key, fit);
+  ASSERT_TRUE(cache.find(key, found));
+  EXPECT_TRUE(found.valid);
+  EXPECT_EQ(found.plane.normal, fit.plane.normal);
+  EXPECT_EQ(found.plane.offset, fit.plane.offset);
+  EXPECT_EQ(found.error_fraction, fit.error_fraction);
+  EXPECT_FALSE(cache.find({3 << 1, 7 << 1 | 1, 12 << 1 | 1}, found));  // another order: another solver path
+  EXPECT_FALSE(cache.find({7 << 1, 3 << 1, 12 << 1 | 1}, found));      // a point on the other side
+  EXPECT_FALSE(cache.find({7 << 1 | 1, 3 << 1}, found));               // a point fewer
+}
