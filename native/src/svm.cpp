@@ -8,8 +8,6 @@
 
 #include <libsvm/svm.h>
 
-#include "hull_distance.hpp"
-
 namespace semcollapse {
 namespace {
 
@@ -76,70 +74,22 @@ struct UnitPlane {
   double rho = 0;
 };
 
-// The training set in the unit frame, in libsvm's order, and each side apart.
-struct TrainingSet {
-  std::vector<Vec3> points;
-  std::vector<char> positive;
-  std::vector<Vec3> sides[2];  // [1]: the positive points
-};
-
-TrainingSet training_set(const std::vector<Vec3>& points, const std::vector<char>& positive, const Frame& frame) {
-  TrainingSet set;
-  for (std::size_t i : training_indices(positive)) {
-    set.points.push_back(frame.to_local(points[i]));
-    set.positive.push_back(positive[i] != 0);
-    set.sides[positive[i] != 0].push_back(set.points.back());
-  }
-  return set;
-}
-
-// Where the sides' hulls are apart, the hard-margin SVM is the perpendicular bisector of
-// their nearest points a and b: w = s (a - b), s = 2 / |a - b|^2, each point's multiplier s
-// times its weight in a or b. When no multiplier exceeds C, this is the soft-margin solution
-// too (the multipliers are feasible and every point meets its margin, so the optimality
-// conditions hold), the optimum libsvm approaches to its tolerance, in a few O(n) steps.
-// Accepted only when those conditions check out on every training point; false otherwise.
-constexpr double kMarginTolerance = 1e-6;
-
-bool hard_margin_plane(const TrainingSet& set, double c, UnitPlane& plane) {
-  const std::vector<Vec3>&positives = set.sides[1], &negatives = set.sides[0];
-  const NearestHullPoints nearest = nearest_hull_points(positives, negatives);
-  if (!nearest.apart) return false;
-  const Vec3 gap = nearest.a - nearest.b;
-  const double s = 2 / gap.squaredNorm();
-  if (!std::isfinite(s)) return false;
-  std::vector<double> multipliers[2] = {std::vector<double>(negatives.size()), std::vector<double>(positives.size())};
-  for (int k = 0; k < nearest.count; ++k) {
-    multipliers[1][nearest.pairs[k].a] += s * nearest.pairs[k].weight;
-    multipliers[0][nearest.pairs[k].b] += s * nearest.pairs[k].weight;
-  }
-  plane.w = s * gap;
-  plane.rho = plane.w.dot(0.5 * (nearest.a + nearest.b));
-  // Multipliers within C, every point on its side beyond the margin, the support points on it.
-  for (int side = 0; side < 2; ++side)
-    for (std::size_t i = 0; i < set.sides[side].size(); ++i) {
-      const double margin = (side ? 1 : -1) * (plane.w.dot(set.sides[side][i]) - plane.rho);
-      const double multiplier = multipliers[side][i];
-      if (multiplier > c || margin < 1 - kMarginTolerance || (multiplier > 0 && margin > 1 + kMarginTolerance))
-        return false;
-    }
-  return true;
-}
-
-UnitPlane train_libsvm(const TrainingSet& set, double c) {
-  const std::size_t l = set.points.size();
+UnitPlane train(const std::vector<Vec3>& points, const std::vector<char>& positive, const Frame& frame,
+                double c) {
+  const std::vector<std::size_t> indices = training_indices(positive);
+  const std::size_t l = indices.size();
   std::vector<svm_node> nodes(4 * l);
   std::vector<svm_node*> rows(l);
   std::vector<double> targets(l);
   for (std::size_t i = 0; i < l; ++i) {
-    const Vec3& x = set.points[i];
+    const Vec3 x = frame.to_local(points[indices[i]]);
     svm_node* row = &nodes[4 * i];
     row[0] = {1, x.x()};
     row[1] = {2, x.y()};
     row[2] = {3, x.z()};
     row[3] = {-1, 0};
     rows[i] = row;
-    targets[i] = set.positive[i] ? 1 : -1;
+    targets[i] = positive[indices[i]] ? 1 : -1;
   }
   svm_problem problem{static_cast<int>(l), targets.data(), rows.data()};
 
@@ -148,11 +98,10 @@ UnitPlane train_libsvm(const TrainingSet& set, double c) {
   param.kernel_type = LINEAR;
   param.cache_size = 1;  // MB: the kernel is a 3-D dot product, cheaper to recompute than to cache
   param.eps = 1e-3;
-  param.C = c;
+  param.C = std::min(c, kMaxUnitFrameC);
   param.shrinking = 1;
   if (svm_check_parameter(&problem, &param)) return {};
 
-  silence_libsvm();
   ModelPtr model(svm_train(&problem, &param));  // references `nodes`: freed before them
   if (!model || model->nr_class != 2) return {};
   UnitPlane plane;
@@ -179,10 +128,8 @@ PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector
   const Frame frame = unit_frame(points);
   if (!(frame.scale > 0)) return fit;
 
-  const TrainingSet set = training_set(points, positive, frame);
-  const double unit_c = std::min(c, kMaxUnitFrameC);
-  UnitPlane unit;
-  if (!hard_margin_plane(set, unit_c, unit)) unit = train_libsvm(set, unit_c);
+  silence_libsvm();
+  const UnitPlane unit = train(points, positive, frame, c);
   const double w_norm = unit.w.norm();
   if (!(w_norm > 0)) return fit;
 

@@ -23,9 +23,7 @@ struct PlaneFit {
   double error_fraction = 1;  ///< share of the points on the wrong side
 };
 
-/// Soft-margin linear SVM (C-SVC, linear kernel) on 3-D points; thread-safe. Where the
-/// sides' hulls are apart and the hard-margin multipliers stay within C, the plane comes in
-/// closed form from the hulls' nearest points (hull_distance.hpp); elsewhere from libsvm.
+/// Soft-margin linear SVM (libsvm, C-SVC, linear kernel) on 3-D points; thread-safe.
 /// The points are centred at their mean and scaled by their RMS radius, and `c`
 /// applies in that unit frame, capped at 100 (see docs/measurements.md: above it the plane barely
 /// changes while libsvm's time explodes on noisy labels). More than 300 points are

@@ -5,7 +5,6 @@
 #include <random>
 #include <stdexcept>
 
-#include "hull_distance.hpp"
 #include "svm.hpp"
 
 using namespace semcollapse;
@@ -133,57 +132,4 @@ TEST(PlaneFitCache, GivesBackTheFitOfTheSameSetInTheSameOrderOnly) {
   EXPECT_FALSE(cache.find({3 << 1, 7 << 1 | 1, 12 << 1 | 1}, found));  // another order: another solver path
   EXPECT_FALSE(cache.find({7 << 1, 3 << 1, 12 << 1 | 1}, found));      // a point on the other side
   EXPECT_FALSE(cache.find({7 << 1 | 1, 3 << 1}, found));               // a point fewer
-}
-
-TEST(NearestHullPoints, CubesApartMeetAtTheirFacingSides) {
-  std::vector<Vec3> first, second;
-  for (int i = 0; i < 8; ++i) {
-    const Vec3 corner(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-    first.push_back(corner);
-    second.push_back(corner + Vec3(3, 0.25, -0.5));
-  }
-  const NearestHullPoints nearest = nearest_hull_points(first, second);
-  ASSERT_TRUE(nearest.apart);
-  EXPECT_NEAR((nearest.b - nearest.a).norm(), 2, 1e-12);
-  EXPECT_NEAR(nearest.a.x(), 1, 1e-12);
-  EXPECT_NEAR(nearest.b.x(), 3, 1e-12);
-  double total = 0;
-  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
-  for (int k = 0; k < nearest.count; ++k) {
-    EXPECT_GE(nearest.pairs[k].weight, 0);
-    total += nearest.pairs[k].weight;
-    a += nearest.pairs[k].weight * first[nearest.pairs[k].a];
-    b += nearest.pairs[k].weight * second[nearest.pairs[k].b];
-  }
-  EXPECT_NEAR(total, 1, 1e-12);
-  EXPECT_NEAR((a - nearest.a).norm(), 0, 1e-12);
-  EXPECT_NEAR((b - nearest.b).norm(), 0, 1e-12);
-}
-
-TEST(NearestHullPoints, OverlappingHullsAreNotApart) {
-  const Labeled set = sample(200, 0, 0.5, 6);  // labels at random: the hulls interpenetrate
-  std::vector<Vec3> sides[2];
-  for (std::size_t i = 0; i < set.points.size(); ++i) sides[set.positive[i] != 0].push_back(set.points[i]);
-  EXPECT_FALSE(nearest_hull_points(sides[0], sides[1]).apart);
-  EXPECT_THROW(nearest_hull_points(sides[0], {}), std::invalid_argument);
-}
-
-TEST(Svm, WellSeparatedSetGetsTheExactMaxMarginPlane) {
-  // Every positive at x >= 0.5 and negative at x <= -0.5, with a pair at exactly those: the
-  // widest margin is the plane x = 0, whatever the other points.
-  Labeled set = sample(100, 0, 0, 7);
-  for (std::size_t i = 0; i < set.points.size(); ++i) {
-    set.positive[i] = set.points[i].x() > 0;
-    set.points[i].x() += set.positive[i] ? 0.6 : -0.6;
-  }
-  set.points.push_back(Vec3(0.5, 0.2, 0.1));
-  set.positive.push_back(1);
-  set.points.push_back(Vec3(-0.5, 0.2, 0.1));
-  set.positive.push_back(0);
-  const Vec3 shift(650000, 6.9e6, 120);
-  const PlaneFit fit = fit_separating_plane(transformed(set, 1, shift).points, set.positive, 1e5);
-  ASSERT_TRUE(fit.valid);
-  EXPECT_EQ(fit.error_fraction, 0);
-  EXPECT_NEAR(fit.plane.normal.x(), 1, 1e-12);
-  EXPECT_NEAR(fit.plane.offset - fit.plane.normal.dot(shift), 0, 1e-8);
 }
