@@ -160,11 +160,12 @@ bool PlaneFitCache::find(const Key& key, PlaneFit& fit) const {
 
 void PlaneFitCache::insert(const Key& key, const PlaneFit& fit) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (ids_ + key.size() > kMaxIds) {
+  const std::size_t bytes = kEntryBytes + key.size() * sizeof(Key::value_type);
+  if (bytes_ + bytes > kMaxBytes) {
     fits_.clear();
-    ids_ = 0;
+    bytes_ = 0;
   }
-  if (fits_.emplace(key, fit).second) ids_ += key.size();
+  if (fits_.emplace(key, fit).second) bytes_ += bytes;
 }
 
 }  // namespace semcollapse

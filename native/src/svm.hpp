@@ -36,7 +36,7 @@ PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector
 /// index in a fixed cloud, shifted left by one) with its side in the low bit. A fit is a
 /// pure function of its key (the solver's path depends on the order, so the order is part
 /// of it), so a hit gives the plane a fit would: the cache changes no result, whichever
-/// thread filled it. Thread-safe; bounded: emptied when its keys hold more than kMaxIds points.
+/// thread filled it. Thread-safe; bounded: emptied when it would hold more than about kMaxBytes.
 class PlaneFitCache {
  public:
   using Key = std::vector<std::uint32_t>;
@@ -47,10 +47,14 @@ class PlaneFitCache {
   struct KeyHash {
     std::size_t operator()(const Key& key) const;
   };
-  static constexpr std::size_t kMaxIds = std::size_t(1) << 22;  // about 16 MB of keys
+  // 16 MB hold the 70,000 distinct fits of the 120 m city's complete run (11 MB), most of
+  // whose repeats come within a few thousand fits. An entry costs its ids and about 128
+  // bytes of map node, key and fit.
+  static constexpr std::size_t kMaxBytes = std::size_t(16) << 20;
+  static constexpr std::size_t kEntryBytes = 128;
   mutable std::mutex mutex_;
   std::unordered_map<Key, PlaneFit, KeyHash> fits_;
-  std::size_t ids_ = 0;
+  std::size_t bytes_ = 0;
 };
 
 }  // namespace semcollapse
