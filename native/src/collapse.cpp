@@ -51,7 +51,7 @@ class CollapseLoop {
         cost_(mesh, labeled_, params),
         threads_(thread_count(params.threads)),
         scratch_(threads_) {
-    if (labeled_) labeled_->label_all(m_, params.min_occupancy);
+    if (labeled_) labeled_->label_all(m_, params);
   }
 
   CollapseStats run(std::size_t input_faces);

@@ -19,7 +19,7 @@ double CollapseCost::vertex_off_surface(const Vec3& x, const Star& star) const {
   double to_points = INFINITY;
   for (int p : star.points) to_points = std::min(to_points, (labeled_->cloud()[p] - x).squaredNorm());
   // Points lie about 1 / sqrt(density) apart: only farther is off the data.
-  const double beyond = std::max(0.0, std::sqrt(to_points) - 1 / std::sqrt(labeled_->rule().density));
+  const double beyond = std::max(0.0, std::sqrt(to_points) - 1 / std::sqrt(labeled_->rule().density().mean()));
   return to_faces + beyond * beyond;
 }
 

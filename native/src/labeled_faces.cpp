@@ -18,9 +18,9 @@ int majority_label(const int* labels, std::size_t count) {
   return best;
 }
 
-int LabelRule::label(const int* labels, std::size_t count, double area) const {
-  const double expected = density * area;
-  if (count > 0 && count >= min_occupancy * expected) return majority_label(labels, count);
+int LabelRule::label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const {
+  const double expected = density_.expected(a, b, c);
+  if (count > 0 && count >= min_occupancy_ * expected) return majority_label(labels, count);
   return expected < 1 ? kNoLabel : kUnknown;
 }
 
@@ -62,11 +62,11 @@ const std::vector<int>& LabeledFaces::points(OpenMesh::FaceHandle f) const {
   return static_cast<std::size_t>(f.idx()) < face_points_.size() ? face_points_[f.idx()] : none;
 }
 
-void LabeledFaces::label_all(const TriMesh& mesh, double min_occupancy) {
+void LabeledFaces::label_all(const TriMesh& mesh, const Params& params) {
   double area = 0;
   for (auto f : mesh.faces())
     if (!mesh.status(f).deleted()) area += mesh.calc_face_area(f);
-  rule_ = {area > 0 ? points_.size() / area : 0, min_occupancy};
+  rule_ = LabelRule(area > 0 ? points_.size() / area : 0, params.min_occupancy);
   face_points_.resize(mesh.n_faces());
   sq_distance_.assign(points_.size(), 0);
   label_.assign(mesh.n_faces(), kNoLabel);
@@ -82,7 +82,7 @@ void LabeledFaces::label_all(const TriMesh& mesh, double min_occupancy) {
       sq_distance_[p] = point_triangle_sq_distance(points_[p], c[0], c[1], c[2]);
       labels.push_back(values_[p]);
     }
-    set_label(f, rule_.label(labels.data(), labels.size(), triangle_area(c[0], c[1], c[2])));
+    set_label(f, rule_.label(labels.data(), labels.size(), c[0], c[1], c[2]));
   }
   // Deleted faces stay kNoLabel but never vote: the fill only visits live faces' neighbours.
   EmptyFaceFill fill;

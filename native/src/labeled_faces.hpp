@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "density.hpp"
+#include "semcollapse/params.hpp"
 #include "trimesh.hpp"
 
 namespace semcollapse {
@@ -22,16 +24,25 @@ constexpr int kUnknown = INT_MIN + 1;
 /// Majority vote; ties go to the smallest label. kNoLabel when `count` is 0.
 int majority_label(const int* labels, std::size_t count);
 
-struct LabelRule {
-  double density = 0;        ///< points per unit area
-  double min_occupancy = 0;  ///< share of the expected count below which a face is unknown
+class LabelRule {
+ public:
+  LabelRule() = default;
+  LabelRule(const DensityModel& density, double min_occupancy) : density_(density), min_occupancy_(min_occupancy) {}
+  /// The paper's rule with one density (points per unit area) everywhere.
+  LabelRule(double density, double min_occupancy) : LabelRule(DensityModel(density), min_occupancy) {}
 
-  /// The majority of a face's points when it holds at least one and at least
+  /// The label of the face with corners a, b, c holding `count` points of these
+  /// labels: their majority when it holds at least one and at least
   /// min_occupancy x its expected count; else kNoLabel for a face expected to
   /// hold fewer than one point (its neighbours decide), kUnknown otherwise.
-  int label(const int* labels, std::size_t count, double area) const;
+  int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// Points of a face of label `label` that do not carry it.
   static int mislabeled(const int* labels, std::size_t count, int label);
+  const DensityModel& density() const { return density_; }
+
+ private:
+  DensityModel density_;
+  double min_occupancy_ = 0;  ///< share of the expected count below which a face is unknown
 };
 
 /// Votes, weighted by shared edge length, for the label of a kNoLabel face;
@@ -96,9 +107,10 @@ class LabeledFaces {
   std::vector<int>& points(OpenMesh::FaceHandle f);
   const std::vector<int>& points(OpenMesh::FaceHandle f) const;
 
-  /// Labels every live face of `mesh` by the rule (density: points per unit of
-  /// the mesh's area) and fills the empty ones; computes every point's distance.
-  void label_all(const TriMesh& mesh, double min_occupancy);
+  /// Labels every live face of `mesh` by the rule params set (min_occupancy;
+  /// density: points per unit of the mesh's area) and fills the empty ones;
+  /// computes every point's distance.
+  void label_all(const TriMesh& mesh, const Params& params);
   const LabelRule& rule() const { return rule_; }
   int label(OpenMesh::FaceHandle f) const { return label_[f.idx()]; }
   int mislabeled(OpenMesh::FaceHandle f) const { return mislabeled_[f.idx()]; }

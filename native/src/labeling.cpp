@@ -35,16 +35,14 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
     ++associated;
   }
 
-  std::vector<double> area(n);
   double total_area = 0;
+  for (const Face& t : mesh.faces) total_area += triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  const LabelRule rule(total_area > 0 ? associated / total_area : 0, options.min_occupancy);
+  std::vector<int> label(n);
   for (int f = 0; f < n; ++f) {
     const Face& t = mesh.faces[f];
-    area[f] = triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-    total_area += area[f];
+    label[f] = rule.label(values[f].data(), values[f].size(), mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
   }
-  const LabelRule rule{total_area > 0 ? associated / total_area : 0, options.min_occupancy};
-  std::vector<int> label(n);
-  for (int f = 0; f < n; ++f) label[f] = rule.label(values[f].data(), values[f].size(), area[f]);
 
   // Shared edge length of each kNoLabel face with its neighbours.
   std::vector<std::vector<std::pair<int, double>>> neighbours(n);

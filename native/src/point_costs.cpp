@@ -69,7 +69,7 @@ int StarCosts::label_faces(const Vec3& v, const std::vector<NewFace>& faces, con
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const int* face_labels = scratch_labels_.data() + offsets_[f];
     const std::size_t count = offsets_[f + 1] - offsets_[f];
-    face_labels_[f] = rule.label(face_labels, count, triangle_area(v, faces[f].b, faces[f].c));
+    face_labels_[f] = rule.label(face_labels, count, v, faces[f].b, faces[f].c);
     mislabeled += LabelRule::mislabeled(face_labels, count, face_labels_[f]);
   }
   return mislabeled;

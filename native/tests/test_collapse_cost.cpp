@@ -28,7 +28,7 @@ struct FlatGrid {
       point_face.push_back(mesh.vf_begin(v)->idx());
     }
     labeled.assign(point_face);
-    labeled.label_all(mesh, 0.1);
+    labeled.label_all(mesh, Params{});
   }
   /// The star of the edge from vertex (1, 2) to vertex (2, 2), an interior edge.
   Star star() const {
@@ -56,7 +56,7 @@ TEST(CollapseCost, AVertexLiftedWherePointsStayOnTheFacesStillCosts) {
   const CollapseCost cost(grid.mesh, &grid.labeled, params);
   CostScratch scratch;
   cost.start(star, scratch);
-  const double spacing = 1 / std::sqrt(grid.labeled.rule().density);
+  const double spacing = 1 / std::sqrt(grid.labeled.rule().density().mean());
   const auto expected = [&](const Vec3& x) {
     double nearest = INFINITY;
     for (int p : star.points) nearest = std::min(nearest, (grid.points[p] - x).norm());

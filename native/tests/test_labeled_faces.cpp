@@ -41,7 +41,7 @@ void expect_exact_state(const TriMesh& m, const LabeledFaces& labeled) {
       values.push_back(labeled.values()[p]);
     }
     if (!values.empty())
-      EXPECT_EQ(labeled.label(f), labeled.rule().label(values.data(), values.size(), triangle_area(a, b, c)));
+      EXPECT_EQ(labeled.label(f), labeled.rule().label(values.data(), values.size(), a, b, c));
     EXPECT_EQ(labeled.mislabeled(f), LabelRule::mislabeled(values.data(), values.size(), labeled.label(f)));
   }
   for (std::size_t p = 0; p < seen.size(); ++p) ASSERT_EQ(seen[p], 1) << "point " << p;
@@ -105,7 +105,7 @@ TEST(LabeledFaces, KeptStateMatchesAFreshAssociationOnARealScene) {
   TriMesh scratch_tri = to_trimesh(now);
   LabeledFaces scratch(run.points, run.labels);
   scratch.assign(fresh);
-  scratch.label_all(scratch_tri, Params{}.min_occupancy);
+  scratch.label_all(scratch_tri, Params{});
   std::size_t same_label = 0;
   for (std::size_t f = 0; f < face_map.size(); ++f)
     same_label += scratch.label(OpenMesh::FaceHandle(static_cast<int>(f))) ==
