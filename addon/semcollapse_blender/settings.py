@@ -115,15 +115,16 @@ def attributes(context):
     return label, None if instance == "NONE" else instance
 
 
-def _param_property(label, description, default):
+def _param_property(label, description, default, choices):
+    """The panel's property of one parameter; choices: the values of an enum one (else ())."""
+    if choices:
+        return bpy.props.EnumProperty(
+            name=label, description=description, default=default,
+            items=[(v, v.capitalize(), "") for v in choices])
     if isinstance(default, bool):
         return bpy.props.BoolProperty(name=label, description=description, default=default)
     if isinstance(default, int):
         return bpy.props.IntProperty(name=label, description=description, default=default)
-    if isinstance(default, str):
-        return bpy.props.EnumProperty(
-            name=label, description=description, default=default,
-            items=[(v, v.capitalize(), "") for v in ("label", "instance", "both")])
     digits = int(np.clip(1 - np.floor(np.log10(abs(default))), 2, 6)) if default else 3
     return bpy.props.FloatProperty(name=label, description=description, default=default, precision=digits)
 
@@ -195,9 +196,10 @@ def _settings_class():
             name="Keep previous results", default=False,
             description="Keep earlier results of this mesh (off: the new result replaces them)"),
     }
+    choices = {row.name: row.choices for row in sc.Params.table()}
     for _, fields in PARAM_GROUPS:
         for name, label, description in fields:
-            annotations[name] = _param_property(label, description, getattr(defaults, name))
+            annotations[name] = _param_property(label, description, getattr(defaults, name), choices[name])
     return type("SemanticSettings", (bpy.types.PropertyGroup,), {"__annotations__": annotations})
 
 

@@ -162,16 +162,20 @@ void add_param_option(CLI::App& app, const sc::ParamInfo& info, Overrides& overr
           option = app.add_flag_callback(
               info.option, [&overrides, member, fallback] { overrides.push_back([=](sc::Params& p) { p.*member = !fallback; }); },
               std::string(fallback ? "turns off: " : "") + info.help);
-        } else if constexpr (std::is_same_v<T, sc::Boundaries>) {
+        } else if constexpr (std::is_enum_v<T>) {  // one of the names of its values
+          const auto& names = sc::EnumNames<T>::names;
+          std::string choices;
+          for (const char* name : names) choices += (choices.empty() ? "" : "|") + std::string(name);
+          const char* field = info.name;
           option = app.add_option_function<std::string>(
                           info.option,
-                          [&overrides, member](const std::string& text) {
-                            const T value = sc::parse_boundaries(text);
+                          [&overrides, member, field](const std::string& text) {
+                            const T value = sc::parse_enum<T>(field, text);
                             overrides.push_back([=](sc::Params& p) { p.*member = value; });
                           },
-                          std::string(info.help) + " [" + sc::boundaries_name(fallback) + "]")
-                       ->option_text("label|instance|both")
-                       ->check(CLI::IsMember({"label", "instance", "both"}));
+                          std::string(info.help) + " [" + sc::enum_name(fallback) + "]")
+                       ->option_text(choices)
+                       ->check(CLI::IsMember(std::vector<std::string>(names.begin(), names.end())));
         } else {
           option = app.add_option_function<T>(
                           info.option, [&overrides, member](const T& value) { overrides.push_back([=](sc::Params& p) { p.*member = value; }); },

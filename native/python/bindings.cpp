@@ -121,18 +121,25 @@ void bind_params(py::module_& m) {
   py::list fields, rows;
   for (const ParamInfo& info : param_table()) {
     const std::string doc = sentence(info.help, info.symbol);
+    py::dict row;
     std::visit(
         [&](auto member) {
-          if constexpr (std::is_same_v<decltype(member), Boundaries Params::*>)
+          using T = std::decay_t<decltype(Params{}.*member)>;
+          py::tuple choices;
+          if constexpr (std::is_enum_v<T>) {  // an enum reads and writes as the names of its values
+            const char* field = info.name;
             params.def_property(
-                info.name, [member](const Params& p) { return boundaries_name(p.*member); },
-                [member](Params& p, const std::string& name) { p.*member = parse_boundaries(name); }, doc.c_str());
-          else
+                info.name, [member](const Params& p) { return std::string(enum_name(p.*member)); },
+                [member, field](Params& p, const std::string& name) { p.*member = parse_enum<T>(field, name); },
+                doc.c_str());
+            choices = py::cast(std::vector<std::string>(EnumNames<T>::names.begin(), EnumNames<T>::names.end()));
+          } else {
             params.def_readwrite(info.name, member, doc.c_str());
+          }
+          row["choices"] = choices;
         },
         info.member);
     fields.append(info.name);
-    py::dict row;
     row["name"] = info.name;
     row["group"] = group_title(info.group);
     row["option"] = info.option;
@@ -143,7 +150,8 @@ void bind_params(py::module_& m) {
   }
   params.attr("_fields") = py::tuple(fields);
   params.def("validate", &Params::validate, "Raises ValueError naming the first out-of-range value.");
-  m.attr("param_table") = py::tuple(rows);  // the rows of params.def: name, group, option, symbol, label, help
+  // The rows of params.def: name, group, option, symbol, label, help, choices (an enum's value names, else empty).
+  m.attr("param_table") = py::tuple(rows);
 
   m.def("preset", &preset, py::arg("name"), "The parameters of a Table 1 row.");
   m.def(
@@ -248,7 +256,8 @@ void bind_analysis(py::module_& m) {
   m.def(
       "label_faces",
       [](const Array<double>& vertices, const Array<int>& faces, const Array<double>& points,
-         const Array<int>& labels, double min_occupancy, int unknown) {
+         const Array<int>& labels, const std::string& occupancy, double min_occupancy, int unknown) {
+        const LabelingOptions options{parse_enum<Occupancy>("occupancy", occupancy), min_occupancy, unknown};
         Mesh mesh = make_mesh(vertices, faces);
         PointCloud cloud = make_cloud(points, labels);
         std::vector<int> face_labels;
@@ -259,11 +268,12 @@ void bind_analysis(py::module_& m) {
           translate(mesh.vertices, -origin);
           translate(cloud.points, -origin);
           const std::vector<int> point_face = associate(TriangleIndex(mesh.vertices, mesh.faces), cloud.points);
-          face_labels = label_faces(mesh, point_face, cloud.labels, {min_occupancy, unknown});
+          face_labels = label_faces(mesh, point_face, cloud.labels, options);
         }
         return Array<int>(static_cast<py::ssize_t>(face_labels.size()), face_labels.data());
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("labels"), py::arg("min_occupancy"),
+      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("labels"), py::arg("occupancy"),
+      py::arg("min_occupancy"),
       py::arg("unknown"));
 
   m.def(

@@ -1,5 +1,7 @@
 #include "labeled_faces.hpp"
 
+#include <cmath>
+
 #include "geometry.hpp"
 
 namespace semcollapse {
@@ -21,7 +23,22 @@ int majority_label(const int* labels, std::size_t count) {
 int LabelRule::label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const {
   const double expected = density_.expected(a, b, c);
   if (count > 0 && count >= min_occupancy_ * expected) return majority_label(labels, count);
-  return expected < 1 ? kNoLabel : kUnknown;
+  if (significant_shortfall(count, expected)) return kUnknown;
+  return count > 0 ? majority_label(labels, count) : kNoLabel;
+}
+
+bool LabelRule::significant_shortfall(std::size_t count, double expected) const {
+  if (occupancy_ == Occupancy::Paper) return expected >= 1;
+  // P(X <= count) for X ~ Poisson(expected), its terms in logarithms (a large face
+  // expects thousands of points). count < expected here, so the terms grow with i
+  // and (count + 1) x the last bounds the sum: most calls stop at that bound.
+  const auto log_term = [&](std::size_t i) {
+    return -expected + static_cast<double>(i) * std::log(expected) - std::lgamma(static_cast<double>(i) + 1);
+  };
+  if (std::log(static_cast<double>(count) + 1) + log_term(count) < std::log(kChance)) return true;
+  double p = 0;
+  for (std::size_t i = 0; i <= count; ++i) p += std::exp(log_term(i));
+  return p < kChance;
 }
 
 int LabelRule::mislabeled(const int* labels, std::size_t count, int label) {
@@ -63,20 +80,23 @@ const std::vector<int>& LabeledFaces::points(OpenMesh::FaceHandle f) const {
 }
 
 void LabeledFaces::label_all(const TriMesh& mesh, const Params& params) {
-  double area = 0;
-  for (auto f : mesh.faces())
-    if (!mesh.status(f).deleted()) area += mesh.calc_face_area(f);
-  rule_ = LabelRule(area > 0 ? points_.size() / area : 0, params.min_occupancy);
   face_points_.resize(mesh.n_faces());
+  const auto corners = [&](OpenMesh::FaceHandle f, Vec3* c) {
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) c[k++] = to_eigen(mesh.point(v));
+  };
+  DensityFit fit;
+  Vec3 c[3];
+  for (auto f : mesh.faces())
+    if (!mesh.status(f).deleted()) corners(f, c), fit.add(c[0], c[1], c[2], points(f).size());
+  rule_ = LabelRule(params.occupancy, fit.model(params.occupancy), params.min_occupancy);
   sq_distance_.assign(points_.size(), 0);
   label_.assign(mesh.n_faces(), kNoLabel);
   mislabeled_.assign(mesh.n_faces(), 0);
   std::vector<int> labels;
   for (auto f : mesh.faces()) {
     if (mesh.status(f).deleted()) continue;
-    Vec3 c[3];
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) c[k++] = to_eigen(mesh.point(v));
+    corners(f, c);
     labels.clear();
     for (int p : points(f)) {
       sq_distance_[p] = point_triangle_sq_distance(points_[p], c[0], c[1], c[2]);

@@ -26,23 +26,34 @@ int majority_label(const int* labels, std::size_t count);
 
 class LabelRule {
  public:
+  /// A face falls short of its expected count by chance with less than this
+  /// probability (Poisson) before Occupancy::Auto calls it unknown.
+  static constexpr double kChance = 0.01;
+
   LabelRule() = default;
-  LabelRule(const DensityModel& density, double min_occupancy) : density_(density), min_occupancy_(min_occupancy) {}
+  LabelRule(Occupancy occupancy, const DensityModel& density, double min_occupancy)
+      : occupancy_(occupancy), density_(density), min_occupancy_(min_occupancy) {}
   /// The paper's rule with one density (points per unit area) everywhere.
-  LabelRule(double density, double min_occupancy) : LabelRule(DensityModel(density), min_occupancy) {}
+  LabelRule(double density, double min_occupancy) : LabelRule(Occupancy::Paper, DensityModel(density), min_occupancy) {}
 
   /// The label of the face with corners a, b, c holding `count` points of these
   /// labels: their majority when it holds at least one and at least
-  /// min_occupancy x its expected count; else kNoLabel for a face expected to
-  /// hold fewer than one point (its neighbours decide), kUnknown otherwise.
+  /// min_occupancy x its expected count. A face short of that is kUnknown when
+  /// the shortfall means something: with Occupancy::Paper when it expects at
+  /// least one point, with Auto when so few points would come by chance with
+  /// probability < kChance. Else it takes its points' majority, or kNoLabel
+  /// (its neighbours decide) when it holds none.
   int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// Points of a face of label `label` that do not carry it.
   static int mislabeled(const int* labels, std::size_t count, int label);
   const DensityModel& density() const { return density_; }
 
  private:
+  bool significant_shortfall(std::size_t count, double expected) const;
+
+  Occupancy occupancy_ = Occupancy::Paper;
   DensityModel density_;
-  double min_occupancy_ = 0;  ///< share of the expected count below which a face is unknown
+  double min_occupancy_ = 0;  ///< share of the expected count below which a face may be unknown
 };
 
 /// Votes, weighted by shared edge length, for the label of a kNoLabel face;
@@ -107,9 +118,9 @@ class LabeledFaces {
   std::vector<int>& points(OpenMesh::FaceHandle f);
   const std::vector<int>& points(OpenMesh::FaceHandle f) const;
 
-  /// Labels every live face of `mesh` by the rule params set (min_occupancy;
-  /// density: points per unit of the mesh's area) and fills the empty ones;
-  /// computes every point's distance.
+  /// Fits the rule's density model (params.occupancy) on the live faces of `mesh`
+  /// and their points, labels every live face by the rule (params.min_occupancy)
+  /// and fills the empty ones; computes every point's distance.
   void label_all(const TriMesh& mesh, const Params& params);
   const LabelRule& rule() const { return rule_; }
   int label(OpenMesh::FaceHandle f) const { return label_[f.idx()]; }

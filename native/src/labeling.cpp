@@ -26,23 +26,20 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::vector<std::vector<int>> values(n);
-  std::size_t associated = 0;
   for (std::size_t i = 0; i < point_face.size(); ++i) {
     if (point_face[i] < 0) continue;
     if (point_face[i] >= n) throw InputError("label_faces: point associated with a face out of range");
     values[point_face[i]].push_back(
         static_cast<int>(std::lower_bound(distinct.begin(), distinct.end(), point_values[i]) - distinct.begin()));
-    ++associated;
   }
 
-  double total_area = 0;
-  for (const Face& t : mesh.faces) total_area += triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  const LabelRule rule(total_area > 0 ? associated / total_area : 0, options.min_occupancy);
+  const auto corner = [&](int f, int k) -> const Vec3& { return mesh.vertices[mesh.faces[f][k]]; };
+  DensityFit fit;
+  for (int f = 0; f < n; ++f) fit.add(corner(f, 0), corner(f, 1), corner(f, 2), values[f].size());
+  const LabelRule rule(options.occupancy, fit.model(options.occupancy), options.min_occupancy);
   std::vector<int> label(n);
-  for (int f = 0; f < n; ++f) {
-    const Face& t = mesh.faces[f];
-    label[f] = rule.label(values[f].data(), values[f].size(), mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  }
+  for (int f = 0; f < n; ++f)
+    label[f] = rule.label(values[f].data(), values[f].size(), corner(f, 0), corner(f, 1), corner(f, 2));
 
   // Shared edge length of each kNoLabel face with its neighbours.
   std::vector<std::vector<std::pair<int, double>>> neighbours(n);

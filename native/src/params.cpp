@@ -25,19 +25,13 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-const char* boundaries_name(Boundaries boundaries) {
-  switch (boundaries) {
-    case Boundaries::Label: return "label";
-    case Boundaries::Instance: return "instance";
-    case Boundaries::Both: return "both";
+std::size_t enum_index(const char* field, const char* const* names, std::size_t count, const std::string& name) {
+  std::string choices;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (name == names[i]) return i;
+    choices += std::string(i == 0 ? "" : i + 1 == count ? " or " : ", ") + "'" + names[i] + "'";
   }
-  return "label";
-}
-
-Boundaries parse_boundaries(const std::string& name) {
-  for (Boundaries b : {Boundaries::Label, Boundaries::Instance, Boundaries::Both})
-    if (name == boundaries_name(b)) return b;
-  throw InputError("boundaries must be 'label', 'instance' or 'both', not '" + name + "'");
+  throw InputError(std::string(field) + " must be " + choices + ", not '" + name + "'");
 }
 
 const char* group_title(ParamGroup group) {

@@ -134,7 +134,7 @@ Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, co
   Mesh mesh = to_mesh(tri);
   const std::vector<int> point_face =
       associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads);
-  const LabelingOptions labeling{params.min_occupancy, params.unknown_label};
+  const LabelingOptions labeling{params.occupancy, params.min_occupancy, params.unknown_label};
   mesh.face_labels = label_faces(mesh, point_face, points.labels, labeling);
   if (!points.instances.empty()) mesh.face_instances = label_faces(mesh, point_face, points.instances, labeling);
   translate(mesh.vertices, origin);

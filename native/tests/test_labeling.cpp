@@ -19,7 +19,12 @@ struct Votes {
   }
 };
 
-std::vector<int> label(const Mesh& mesh, const Votes& votes) { return label_faces(mesh, votes.face, votes.value, {}); }
+/// The final labels by the paper's rule (one density for the mesh), or another occupancy.
+std::vector<int> label(const Mesh& mesh, const Votes& votes, Occupancy occupancy = Occupancy::Paper) {
+  LabelingOptions options;
+  options.occupancy = occupancy;
+  return label_faces(mesh, votes.face, votes.value, options);
+}
 
 /// A row of quads between x[i] and x[i + 1], 0 <= y <= 1; quad i holds faces 2i and 2i + 1.
 Mesh strip(const std::vector<double>& x) {
@@ -125,6 +130,26 @@ TEST(Labeling, TinyFaceWithoutLabeledNeighbourIsUnknown) {
   votes.add(1, 1, 30);
   votes.add(5, 2);
   EXPECT_EQ(label(mesh, votes), (std::vector<int>{1, 1, -1, -1, -1, -1, -1}));
+}
+
+TEST(Labeling, AutoCallsAnEmptyFaceUnknownOnlyWhereThatIsNoChance) {
+  // Ten unit quads, one point of value 3 per unit area but none on face 9.
+  const Mesh sparse = strip({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+  Votes votes;
+  for (int f = 0; f < 20; ++f)
+    if (f != 9) votes.add(f, 3);
+  // Half a point expected: the paper's rule and Auto fill it from its neighbours.
+  EXPECT_EQ(label(sparse, votes, Occupancy::Auto), std::vector<int>(20, 3));
+  Votes dense;  // eight points expected on each face, none on face 9: a hole
+  for (int f = 0; f < 20; ++f)
+    if (f != 9) dense.add(f, 3, 8);
+  for (Occupancy occupancy : {Occupancy::Paper, Occupancy::Auto})
+    EXPECT_EQ(label(sparse, dense, occupancy)[9], -1) << enum_name(occupancy);
+  Votes few;  // two points expected, none on face 9: as likely by chance as not
+  for (int f = 0; f < 20; ++f)
+    if (f != 9) few.add(f, 3, 2);
+  EXPECT_EQ(label(sparse, few, Occupancy::Paper)[9], -1);
+  EXPECT_EQ(label(sparse, few, Occupancy::Auto)[9], 3);
 }
 
 TEST(Labeling, RejectsMismatchedInputs) {

@@ -41,14 +41,17 @@ class Metrics(Record):
     """Faces of (near) zero area."""
 
 
-def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, min_occupancy: float = 0.1,
-                unknown: int = -1) -> IntArray:
+def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, occupancy: str = "auto",
+                min_occupancy: float = 0.1, unknown: int = -1) -> IntArray:
     """(M,) int32 label of each face by majority vote of the points nearest to it.
 
-    A face holding fewer than min_occupancy times the points its area leads to
-    expect is ``unknown``; a face too small to expect a single point takes the label
-    of the labeled neighbour sharing most edge length with it (paper, section 7).
-    Ties go to the smallest label.
+    A face holding fewer than min_occupancy times the points it is expected to hold
+    is ``unknown`` where that means something; an empty face expecting (next to) no
+    point takes the label of the labeled neighbour sharing most edge length with it
+    (paper, section 7). Ties go to the smallest label. occupancy (as Params.occupancy):
+    "paper", one density for the mesh, a face expecting at least one point is judged;
+    "auto", densities by face orientation fitted on these faces and points, a face
+    judged only where so few points would rarely come by chance.
     """
     vertices = _arrays.coordinates("vertices", vertices)
     faces = _arrays.faces("faces", faces, len(vertices))
@@ -58,7 +61,7 @@ def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, min_occu
     if min_occupancy < 0:
         raise ValueError(f"min_occupancy: expected a value >= 0, got {min_occupancy}")
     unknown = _arrays.integer("unknown", unknown, -2**31)
-    return _core.label_faces(vertices, faces, points, labels, min_occupancy, unknown)
+    return _core.label_faces(vertices, faces, points, labels, occupancy, min_occupancy, unknown)
 
 
 def evaluate(original_vertices: Any, original_faces: Any, points: Any, labels: Any, result_vertices: Any,

@@ -10,6 +10,7 @@ __version__: str
 _Float = npt.NDArray[np.float64]
 _Int = npt.NDArray[np.int32]
 _Boundaries = Literal["label", "instance", "both"]
+_Occupancy = Literal["paper", "auto"]
 
 class Cancelled(Exception): ...
 
@@ -40,6 +41,7 @@ class Params:
     point_fraction: float
     boundaries: _Boundaries
     lock_border: bool
+    occupancy: _Occupancy
     min_occupancy: float
     unknown_label: int
     target_edges: int
@@ -50,7 +52,7 @@ class Params:
     def __init__(self) -> None: ...
     def validate(self) -> None: ...
 
-param_table: tuple[dict[str, str], ...]
+param_table: tuple[dict[str, Any], ...]
 metric_fields: tuple[str, ...]
 
 def preset(name: str) -> Params: ...
@@ -81,8 +83,8 @@ class ClassTable:
 
 def simplify(vertices: _Float, faces: _Int, points: _Float, labels: _Int, instances: _Int | None,
              locked: npt.NDArray[np.uint8] | None, params: Params, progress: Progress) -> dict[str, Any]: ...
-def label_faces(vertices: _Float, faces: _Int, points: _Float, labels: _Int, min_occupancy: float,
-                unknown: int) -> _Int: ...
+def label_faces(vertices: _Float, faces: _Int, points: _Float, labels: _Int, occupancy: _Occupancy,
+                min_occupancy: float, unknown: int) -> _Int: ...
 def evaluate(original_vertices: _Float, original_faces: _Int, points: _Float, labels: _Int,
              result_vertices: _Float, result_faces: _Int, result_face_labels: _Int, samples: int, seed: int,
              unknown: int) -> dict[str, Any]: ...

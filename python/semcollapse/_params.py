@@ -25,6 +25,8 @@ class ParamInfo(NamedTuple):
     label: str
     """Short title."""
     help: str
+    choices: tuple[str, ...]
+    """The names of an enum parameter's values (its only accepted values), else ()."""
 
 
 class Params(_core.Params):
@@ -37,7 +39,8 @@ class Params(_core.Params):
         Params(lambda6=0, lambda7=0)        # "without segmentation placement"
         Params.preset("without_point_cloud")
 
-    ``boundaries`` is "label", "instance" or "both". An unknown keyword or a value
+    ``boundaries`` is "label", "instance" or "both"; ``occupancy`` "auto" or "paper"
+    (see Params.table() for every such field's choices). An unknown keyword or a value
     of the wrong type is a TypeError here; an out-of-range value is a ValueError
     from validate(), which simplify() calls (it also requires a stopping criterion:
     target_edges, target_ratio or max_cost).

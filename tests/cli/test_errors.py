@@ -108,6 +108,7 @@ def test_output_directory_missing(semcollapse, small_inputs, tmp_path):
     (["--edges", "50", "--alpha", "-1"], "alpha"),
     (["--edges", "50", "--preset", "fastest"], "fastest"),
     (["--edges", "50", "--boundaries", "colour"], "--boundaries"),
+    (["--edges", "50", "--occupancy", "local"], "--occupancy"),
     (["--edges", "50", "--classes", "rainbow"], "rainbow"),
     (["--edges", "50", "--frobnicate"], "--frobnicate"),
     (["--edges", "50", "--no-metrics=yes"], "--no-metrics"),

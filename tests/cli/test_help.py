@@ -7,7 +7,7 @@ import pytest
 SIMPLIFY_OPTIONS = [
     "--output", "--edges", "--ratio", "--max-cost", "--alpha", "--beta", "--gamma", "--delta",
     *[f"--lambda{i}" for i in range(1, 8)], "--svm-c", "--svm-max-error", "--edge-point-neighbours",
-    "--max-fold-angle", "--division-angle", "--max-division-rounds", "--min-occupancy", "--unknown-label",
+    "--max-fold-angle", "--division-angle", "--max-division-rounds", "--occupancy", "--min-occupancy", "--unknown-label",
     "--point-fraction", "--boundaries", "--seed", "--threads", "--no-point-cloud", "--no-segmentation-placement",
     "--no-direct-search", "--no-initial-division", "--no-edge-points", "--preset", "--label-property",
     "--instance-property", "--classes", "--quiet", "--no-metrics",

@@ -6,19 +6,34 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 import semcollapse as sc
 from semcollapse import _core
 
 REPO = Path(__file__).resolve().parents[2]
-STUB_TYPES = {bool: "bool", int: "int", float: "float", str: "_Boundaries"}
+STUB_TYPES = {bool: "bool", int: "int", float: "float"}
+
+
+def stub_tree():
+    return ast.parse((REPO / "python" / "semcollapse" / "_core.pyi").read_text())
 
 
 def stub_class_fields(name):
-    tree = ast.parse((REPO / "python" / "semcollapse" / "_core.pyi").read_text())
-    cls = next(node for node in tree.body if isinstance(node, ast.ClassDef) and node.name == name)
+    cls = next(node for node in stub_tree().body if isinstance(node, ast.ClassDef) and node.name == name)
     return [(node.target.id, ast.unparse(node.annotation)) for node in cls.body
             if isinstance(node, ast.AnnAssign) and not node.target.id.startswith("_")]
+
+
+def stub_literals():
+    """The stub's aliases of Literal types: name -> their values, in order."""
+    literals = {}
+    for node in stub_tree().body:
+        if (isinstance(node, ast.Assign) and isinstance(node.value, ast.Subscript)
+                and ast.unparse(node.value.value) == "Literal"):
+            values = node.value.slice.elts if isinstance(node.value.slice, ast.Tuple) else [node.value.slice]
+            literals[node.targets[0].id] = tuple(v.value for v in values)
+    return literals
 
 
 def test_table_rows_are_the_params_fields_in_order():
@@ -29,9 +44,27 @@ def test_table_rows_are_the_params_fields_in_order():
 
 
 def test_stubs_list_every_param_with_its_type():
-    defaults = sc.Params()
-    expected = [(name, STUB_TYPES[type(getattr(defaults, name))]) for name in _core.Params._fields]
-    assert stub_class_fields("Params") == expected
+    """Numbers and switches by their type; an enum by a Literal alias of exactly its choices."""
+    defaults, literals = sc.Params(), stub_literals()
+    rows = {row.name: row for row in sc.Params.table()}
+    fields = stub_class_fields("Params")
+    assert [name for name, _ in fields] == list(_core.Params._fields)
+    for name, annotation in fields:
+        if rows[name].choices:
+            assert literals.get(annotation) == rows[name].choices, name
+        else:
+            assert annotation == STUB_TYPES[type(getattr(defaults, name))], name
+
+
+def test_enum_params_take_exactly_their_choices():
+    enums = [row for row in sc.Params.table() if row.choices]
+    assert {row.name for row in enums} >= {"boundaries", "occupancy"}
+    for row in enums:
+        assert getattr(sc.Params(), row.name) in row.choices
+        for choice in row.choices:
+            assert getattr(sc.Params(**{row.name: choice}), row.name) == choice
+        with pytest.raises(ValueError, match=row.name):
+            sc.Params(**{row.name: "no such choice"})
 
 
 def test_python_docs_come_from_the_table():

@@ -2,6 +2,7 @@
 // (Semantic Edge Collapse, section 7 and Table 1): the rows of params.def.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -12,8 +13,35 @@ namespace semcollapse {
 
 /// Which point property mesh boundaries must follow.
 enum class Boundaries { Label, Instance, Both };
-const char* boundaries_name(Boundaries boundaries);                 ///< "label", "instance", "both"
-Boundaries parse_boundaries(const std::string& name);               ///< InputError for another name
+/// How the labeling rule finds the points a face is expected to hold (section 7):
+/// Paper, one density for the whole mesh; Auto, densities fitted to the input by
+/// face orientation (see src/density.hpp).
+enum class Occupancy { Paper, Auto };
+
+/// The names of an enum parameter's values, in declaration order: names[i] names value i.
+template <class E>
+struct EnumNames;
+template <>
+struct EnumNames<Boundaries> {
+  static constexpr std::array<const char*, 3> names{"label", "instance", "both"};
+};
+template <>
+struct EnumNames<Occupancy> {
+  static constexpr std::array<const char*, 2> names{"paper", "auto"};
+};
+
+template <class E>
+const char* enum_name(E value) {
+  return EnumNames<E>::names[static_cast<std::size_t>(value)];
+}
+/// Index of `name` among `names`; InputError naming the field and its choices for another name.
+std::size_t enum_index(const char* field, const char* const* names, std::size_t count, const std::string& name);
+/// The value of parameter `field` named `name`; InputError for another name.
+template <class E>
+E parse_enum(const char* field, const std::string& name) {
+  const auto& names = EnumNames<E>::names;
+  return static_cast<E>(enum_index(field, names.data(), names.size(), name));
+}
 
 struct Params {
 #define SEMCOLLAPSE_PARAM(type, name, value, ...) type name = value;
@@ -33,7 +61,7 @@ const std::vector<ParamGroup>& param_groups();
 /// One row of params.def, for the interfaces derived from it.
 struct ParamInfo {
   using Member = std::variant<double Params::*, int Params::*, unsigned Params::*, std::size_t Params::*,
-                              bool Params::*, Boundaries Params::*>;
+                              bool Params::*, Boundaries Params::*, Occupancy Params::*>;
   const char* name;
   Member member;
   ParamGroup group;

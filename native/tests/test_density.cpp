@@ -1,0 +1,207 @@
+// The density model behind the minimum occupancy (density.hpp) and the rule's
+// use of it (LabelRule): walls seen edge-on, holes, flight strips, uniform samples.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "density.hpp"
+#include "geometry.hpp"
+#include "labeled_faces.hpp"
+#include "labeling.hpp"
+
+using namespace semcollapse;
+
+namespace {
+
+/// A mesh of unit quads (two faces each) with shared vertices, and the points of
+/// each face drawn by a sampler.
+struct QuadMesh {
+  Mesh mesh;
+  std::map<std::array<long, 3>, int> index;
+
+  int vertex(const Vec3& p) {
+    const std::array<long, 3> key{std::lround(p.x() * 1000), std::lround(p.y() * 1000), std::lround(p.z() * 1000)};
+    const auto [it, added] = index.emplace(key, static_cast<int>(mesh.vertices.size()));
+    if (added) mesh.vertices.push_back(p);
+    return it->second;
+  }
+  /// The quad from `corner` spanned by u and v.
+  void quad(const Vec3& corner, const Vec3& u, const Vec3& v) {
+    const int a = vertex(corner), b = vertex(corner + u), c = vertex(corner + u + v), d = vertex(corner + v);
+    mesh.faces.push_back({a, b, c});
+    mesh.faces.push_back({a, c, d});
+  }
+  Vec3 corner(int f, int k) const { return mesh.vertices[mesh.faces[f][k]]; }
+  Vec3 normal(int f) const { return area_normal(corner(f, 0), corner(f, 1), corner(f, 2)).normalized(); }
+  Vec3 centre(int f) const { return (corner(f, 0) + corner(f, 1) + corner(f, 2)) / 3; }
+};
+
+/// A 40 m x 20 m ground at z = 0 around a 10 m x 10 m, 10 m high block (walls and
+/// a flat roof), in 1 m quads.
+QuadMesh block_scene() {
+  QuadMesh q;
+  const Vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const bool under = i >= 15 && i < 25 && j >= 5 && j < 15;
+      q.quad(Vec3(i, j, under ? 10 : 0), x, y);
+    }
+  for (int k = 0; k < 10; ++k)
+    for (int h = 0; h < 10; ++h) {
+      q.quad(Vec3(15 + k, 5, h), z, x);   // the four walls, facing out
+      q.quad(Vec3(25, 5 + k, h), z, y);
+      q.quad(Vec3(15 + k, 15, h), x, z);
+      q.quad(Vec3(15, 5 + k, h), y, z);
+    }
+  return q;
+}
+
+/// Points per face: `per_area(centre, normal)` points per unit area, drawn as Poisson counts.
+std::vector<int> sample(const QuadMesh& q, unsigned seed, const std::function<double(const Vec3&, const Vec3&)>& per_area) {
+  std::mt19937 random(seed);
+  std::vector<int> count(q.mesh.faces.size());
+  for (std::size_t f = 0; f < count.size(); ++f) {
+    std::poisson_distribution<int> draw(0.5 * per_area(q.centre(f), q.normal(f)));
+    count[f] = draw(random);
+  }
+  return count;
+}
+
+/// Airborne: `density` points per unit of horizontal footprint, so walls get none.
+auto airborne(double density) {
+  return [density](const Vec3&, const Vec3& n) { return density * std::abs(n.z()); };
+}
+
+DensityModel fit(const QuadMesh& q, const std::vector<int>& count, Occupancy occupancy) {
+  DensityFit fit;
+  for (std::size_t f = 0; f < count.size(); ++f) fit.add(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2), count[f]);
+  return fit.model(occupancy);
+}
+
+/// label_faces on the scene, with one point of value (roof: 6, else 2) per counted point.
+std::vector<int> labels(const QuadMesh& q, const std::vector<int>& count, Occupancy occupancy) {
+  std::vector<int> point_face, value;
+  for (std::size_t f = 0; f < count.size(); ++f)
+    for (int i = 0; i < count[f]; ++i) {
+      point_face.push_back(static_cast<int>(f));
+      value.push_back(q.centre(f).z() > 0.5 ? 6 : 2);
+    }
+  LabelingOptions options;
+  options.occupancy = occupancy;
+  return label_faces(q.mesh, point_face, value, options);
+}
+
+bool is_wall(const QuadMesh& q, int f) { return std::abs(q.normal(f).z()) < 0.5; }
+
+}  // namespace
+
+TEST(Density, AirborneWallsAreNotUnknownWithAutoButAreWithThePaper) {
+  const QuadMesh q = block_scene();
+  const std::vector<int> count = sample(q, 1, airborne(8));
+  int walls = 0, paper_unknown = 0;
+  const std::vector<int> paper = labels(q, count, Occupancy::Paper), automatic = labels(q, count, Occupancy::Auto);
+  for (int f = 0; f < static_cast<int>(count.size()); ++f) {
+    if (!is_wall(q, f)) continue;
+    ++walls;
+    paper_unknown += paper[f] == -1;
+    EXPECT_NE(automatic[f], -1) << "wall face " << f;  // takes a neighbour's label
+  }
+  EXPECT_GT(paper_unknown, walls / 2);  // the mesh's density expects 3 points of each
+}
+
+TEST(Density, AHoleInTheRoofsPointsIsUnknown) {
+  const QuadMesh q = block_scene();
+  // Nothing within 3 m of the roof's centre (20, 10), where 72 faces expect 8 points each.
+  const auto holed = [](const Vec3& c, const Vec3& n) {
+    const bool hole = c.z() > 9 && std::abs(c.x() - 20) < 3 && std::abs(c.y() - 10) < 3;
+    return hole ? 0.0 : 16 * std::abs(n.z());
+  };
+  const std::vector<int> count = sample(q, 2, holed);
+  const std::vector<int> automatic = labels(q, count, Occupancy::Auto);
+  int hole = 0, others = 0, others_unknown = 0;
+  for (int f = 0; f < static_cast<int>(count.size()); ++f) {
+    const Vec3 c = q.centre(f);
+    if (c.z() > 9 && std::abs(c.x() - 20) < 3 && std::abs(c.y() - 10) < 3) {
+      ++hole;
+      EXPECT_EQ(automatic[f], -1) << "face " << f << " at " << c.transpose();
+    } else {
+      ++others;
+      others_unknown += automatic[f] == -1;
+    }
+  }
+  EXPECT_EQ(hole, 72);
+  // Elsewhere an empty face is unknown where its emptiness had less than LabelRule::kChance.
+  EXPECT_LT(others_unknown, LabelRule::kChance * others);
+}
+
+TEST(Density, AHalfDensityStripIsNotUnknown) {
+  // Eight points per unit area of footprint, four where x >= 20: faces there expect
+  // two points and one in seven is empty, which the paper calls unknown.
+  const QuadMesh q = block_scene();
+  const auto strips = [](const Vec3& c, const Vec3& n) { return (c.x() < 20 ? 8.0 : 4.0) * std::abs(n.z()); };
+  const std::vector<int> count = sample(q, 3, strips);
+  const std::vector<int> paper = labels(q, count, Occupancy::Paper), automatic = labels(q, count, Occupancy::Auto);
+  int paper_unknown = 0;
+  for (int f = 0; f < static_cast<int>(count.size()); ++f) {
+    EXPECT_NE(automatic[f], -1) << "face " << f << " at " << q.centre(f).transpose();
+    paper_unknown += paper[f] == -1;
+  }
+  EXPECT_GT(paper_unknown, 20);
+}
+
+/// A 160 x 40 plane of unit quads.
+static QuadMesh plane() {
+  QuadMesh q;
+  for (int i = 0; i < 160; ++i)
+    for (int j = 0; j < 40; ++j) q.quad(Vec3(i, j, 0), Vec3(1, 0, 0), Vec3(0, 1, 0));
+  return q;
+}
+
+static double expected_at(const DensityModel& model, double x) {
+  return model.expected(Vec3(x, 2, 0), Vec3(x + 1, 2, 0), Vec3(x, 3, 0));
+}
+
+TEST(Density, ColumnsFollowTheDensityOfFlightStrips) {
+  const QuadMesh q = plane();
+  const auto strips = [](const Vec3& c, const Vec3&) { return c.x() < 80 ? 8.0 : 4.0; };
+  const DensityModel model = fit(q, sample(q, 6, strips), Occupancy::Auto);
+  EXPECT_NEAR(expected_at(model, 150) / expected_at(model, 5), 0.5, 0.05);
+  EXPECT_NEAR(expected_at(model, 5), 4, 0.3);  // 8 per unit area on a face of 1/2
+}
+
+TEST(Density, AnEmptyColumnKeepsAQuarterOfItsBandsDensity) {
+  // Columns without points are a hole, not sparse sampling: their faces still expect points.
+  const QuadMesh q = plane();
+  const auto half_empty = [](const Vec3& c, const Vec3&) { return c.x() < 100 ? 8.0 : 0.0; };
+  const DensityModel model = fit(q, sample(q, 5, half_empty), Occupancy::Auto);
+  // One band: its density is the plane's, 5 points per unit area.
+  EXPECT_NEAR(model.mean(), 5, 0.1);
+  EXPECT_NEAR(expected_at(model, 150), DensityModel::kMinFactor * 0.5 * model.mean(), 0.01);
+  EXPECT_NEAR(expected_at(model, 5), 4, 0.2);
+}
+
+TEST(Density, OnAUniformSampleAutoIsThePapersDensity) {
+  const QuadMesh q = block_scene();
+  // 16 points expected per face: none is empty by chance, where the rules would differ.
+  const std::vector<int> count = sample(q, 4, [](const Vec3&, const Vec3&) { return 32.0; });
+  const DensityModel paper = fit(q, count, Occupancy::Paper), automatic = fit(q, count, Occupancy::Auto);
+  EXPECT_NEAR(paper.mean(), 32, 0.5);
+  EXPECT_EQ(automatic.mean(), paper.mean());
+  for (std::size_t f = 0; f < count.size(); ++f) {
+    const double a = automatic.expected(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2));
+    const double p = paper.expected(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2));
+    ASSERT_NEAR(a / p, 1, 0.1) << "face " << f;
+  }
+  EXPECT_EQ(labels(q, count, Occupancy::Auto), labels(q, count, Occupancy::Paper));
+}
+
+TEST(Density, APaperModelIsItsDensityTimesTheArea) {
+  const DensityModel model(3);
+  EXPECT_DOUBLE_EQ(model.expected(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 0, 5)), 15);
+  const LabelRule rule(3, 0.1);
+  const int labels[] = {4};
+  // One point where 15 are expected: unknown; none where a third of one is: neighbours decide.
+  EXPECT_EQ(rule.label(labels, 1, Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 0, 5)), kUnknown);
+  EXPECT_EQ(rule.label(labels, 0, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0.2)), kNoLabel);
+}
