@@ -89,9 +89,10 @@ void validate(const Mesh& mesh) {
       if (v < 0 || v >= n)
         throw InputError("face " + std::to_string(i) + " refers to vertex " + std::to_string(v) + " of " +
                          std::to_string(n));
-  for (const auto* values : {&mesh.face_labels, &mesh.face_instances})
-    if (!values->empty() && values->size() != mesh.faces.size())
-      throw InputError("the mesh has " + std::to_string(values->size()) + " face values for " +
+  for (const std::size_t size : {mesh.face_labels.size(), mesh.face_instances.size(),
+                                 mesh.face_label_support.size(), mesh.face_point_counts.size()})
+    if (size != 0 && size != mesh.faces.size())
+      throw InputError("the mesh has " + std::to_string(size) + " face values for " +
                        std::to_string(mesh.faces.size()) + " faces");
 }
 

@@ -15,6 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 FloatArray = npt.NDArray[np.float64]
+ShareArray = npt.NDArray[np.float32]
 IntArray = npt.NDArray[np.int32]
 
 _INT32 = np.iinfo(np.int32)
@@ -89,6 +90,19 @@ def per_item(name: str, value: Any, count: int, item: str) -> IntArray:
 
 def optional_per_item(name: str, value: Any, count: int, item: str) -> IntArray | None:
     return None if value is None else per_item(name, value, count, item)
+
+
+def optional_shares(name: str, value: Any, count: int) -> ShareArray | None:
+    """None, or (count,) float32 shares in [0, 1], NaN allowed (a face without points)."""
+    if value is None:
+        return None
+    array = _numeric(name, value)
+    _check_shape(name, array, (count,), f"({count},), one value per face")
+    array = np.ascontiguousarray(array, dtype=np.float32)
+    outside = ~np.isnan(array) & ((array < 0) | (array > 1))
+    if outside.any():
+        raise ValueError(f"{name}: value {array[outside][0]} at face {np.flatnonzero(outside)[0]} is not in [0, 1]")
+    return array
 
 
 def vertex_mask(name: str, value: Any, vertex_count: int) -> npt.NDArray[np.uint8] | None:

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from . import _arrays, _core
-from ._arrays import FloatArray, IntArray
+from ._arrays import FloatArray, IntArray, ShareArray
 from ._params import Params
 from ._records import Record
 
@@ -106,6 +106,11 @@ class Result(Record):
     """(M,) int32; Params.unknown_label for faces with too few points."""
     face_instances: IntArray | None
     """(M,) int32, or None when no instances were given."""
+    face_label_support: ShareArray
+    """(M,) float32 share of each face's points (nearest to it in the result) that carry its
+    label: a label's confidence; 0 for an unknown face, NaN for a face without points."""
+    face_point_counts: IntArray
+    """(M,) int32 points nearest to each face (0: its label came from its neighbours)."""
     stats: RunStats
 
 
@@ -207,4 +212,5 @@ def simplify(vertices: Any, faces: Any, points: Any, labels: Any, *, instances: 
     out = _watch(lambda: _core.simplify(vertices, faces, points, labels, instances, locked, run, native),
                  native, progress, cancel)
     return Result(vertices=out["vertices"], faces=out["faces"], face_labels=out["face_labels"],
-                  face_instances=out["face_instances"], stats=RunStats(**out["stats"]))
+                  face_instances=out["face_instances"], face_label_support=out["face_label_support"],
+                  face_point_counts=out["face_point_counts"], stats=RunStats(**out["stats"]))

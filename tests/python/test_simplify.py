@@ -52,6 +52,28 @@ def test_face_labels_are_the_majority_of_the_points(plane):
                                   sc.label_faces(result.vertices, result.faces, plane.points, plane.labels))
 
 
+def test_label_support_and_point_counts_are_those_of_the_final_association():
+    """A noisy label moves into a face without shaping it: that face's support drops below 1."""
+    scene = make_plane(16, 64)
+    labels = scene.labels.copy()
+    labels[np.flatnonzero(scene.points[:, 0] > 0.8)[::97]] = 7  # scattered wrong labels
+    result = sc.simplify(scene.vertices, scene.faces, scene.points, labels, target_edges=80, params=FAST)
+    support, counts = result.face_label_support, result.face_point_counts
+    assert support.dtype == np.float32 and support.shape == (len(result.faces),)
+    assert counts.dtype == np.int32 and counts.shape == (len(result.faces),)
+    assert counts.sum() == len(scene.points)  # every point is nearest to one face
+    assert np.array_equal(np.isnan(support), counts == 0)
+    held = ~np.isnan(support)
+    assert np.all((support[held] >= 0) & (support[held] <= 1))
+    assert np.all(support[result.face_labels == -1][counts[result.face_labels == -1] > 0] == 0)
+    # share x count is the number of the face's points carrying its label
+    agreeing = np.rint(support[held] * counts[held])
+    assert np.all(np.abs(agreeing - support[held] * counts[held]) < 1e-3)
+    labeled = result.face_labels[held] != -1
+    assert np.all(agreeing[labeled] >= 1)  # a face's label is its points' majority
+    assert np.any(support[held] < 1) and np.any(support[held] == 1)
+
+
 def test_instances_label_faces_too():
     scene = make_plane(8, 32)
     instances = np.where(scene.points[:, 1] < 0.5, 10, 20) + scene.labels
