@@ -4,6 +4,7 @@ structured meshes (PLY); all through the semcollapse readers and writer."""
 import os
 
 import bpy
+import numpy as np
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
 from . import scene_io, settings
@@ -68,7 +69,8 @@ class SEMCOLLAPSE_OT_import_mesh(bpy.types.Operator, ImportHelper):
         obj = scene_io.new_object(context.collection, _stem(self.filepath), mesh.vertices, mesh.faces,
                                   scene_io.import_offset(context.scene, mesh.vertices))
         if classes is not None:
-            scene_io.label_faces(obj.data, mesh.face_labels, mesh.face_instances, classes)
+            scene_io.label_faces(obj.data, mesh.face_labels, mesh.face_instances, classes,
+                                 mesh.face_label_support, mesh.face_point_counts)
         # Files may hold degenerate faces; validate() drops them (with their attributes).
         repaired = " (invalid faces removed)" if obj.data.validate() else ""
         scene_io.select_only(context, obj)
@@ -101,10 +103,17 @@ class SEMCOLLAPSE_OT_export_mesh(bpy.types.Operator, ExportHelper):
         labels = scene_io.int_values(obj.data, scene_io.LABEL_ATTRIBUTE)[polygons]
         instances = (scene_io.int_values(obj.data, scene_io.INSTANCE_ATTRIBUTE)[polygons]
                      if scene_io.INSTANCE_ATTRIBUTE in attributes else None)
+        support = (scene_io.float_values(obj.data, scene_io.SUPPORT_ATTRIBUTE)[polygons]
+                   if scene_io.SUPPORT_ATTRIBUTE in attributes else None)
+        counts = (scene_io.int_values(obj.data, scene_io.POINT_COUNT_ATTRIBUTE)[polygons]
+                  if scene_io.POINT_COUNT_ATTRIBUTE in attributes else None)
+        if support is not None and counts is not None:
+            support[counts == 0] = np.nan  # no point: no share (0 in Blender, see scene_io)
         try:
             sc.write_mesh(self.filepath, scene_io.world_vertices(obj), faces, labels, instances,
                           classes=settings.class_table(context.scene.semcollapse),
-                          double_precision=self.double_precision)
+                          double_precision=self.double_precision, face_label_support=support,
+                          face_point_counts=counts)
         except (OSError, ValueError) as error:
             self.report({'ERROR'}, f"Cannot write {self.filepath}: {error}")
             return {'CANCELLED'}

@@ -12,6 +12,11 @@ import numpy as np
 
 LABEL_ATTRIBUTE = "semantic_label"
 INSTANCE_ATTRIBUTE = "instance_id"
+# A label's confidence, named as the PLY face properties: the share of the face's points that
+# carry its label and their number. Blender's mesh validation turns NaN into 0, so a face without
+# points has support 0 here (its point_count 0 tells it apart); the PLY export writes NaN again.
+SUPPORT_ATTRIBUTE = "label_support"
+POINT_COUNT_ATTRIBUTE = "point_count"
 CLASS_COLOR_ATTRIBUTE = "class_color"
 OFFSET_PROPERTY = "semcollapse_offset"
 LARGE = 1e4
@@ -67,6 +72,14 @@ def int_values(mesh, name):
     return values.astype(np.int32)
 
 
+def float_values(mesh, name):
+    """A FLOAT attribute as float32."""
+    attribute = mesh.attributes[name]
+    values = np.empty(len(attribute.data), np.float32)
+    attribute.data.foreach_get("value", values)
+    return values
+
+
 def set_int_attribute(mesh, name, domain, values):
     mesh.attributes.new(name, 'INT', domain).data.foreach_set("value", np.asarray(values, np.int32))
 
@@ -116,12 +129,18 @@ def color_points(mesh, labels, classes):
     mesh.attributes.active_color = attribute
 
 
-def label_faces(mesh, labels, instances, classes):
-    """Face attributes semantic_label (and instance_id), one material per class present and each
-    polygon's material_index. labels and instances have one value per polygon."""
+def label_faces(mesh, labels, instances, classes, support=None, point_counts=None):
+    """Face attributes semantic_label (and instance_id, label_support, point_count when given),
+    one material per class present and each polygon's material_index. Every array has one value
+    per polygon."""
     set_int_attribute(mesh, LABEL_ATTRIBUTE, 'FACE', labels)
     if instances is not None:
         set_int_attribute(mesh, INSTANCE_ATTRIBUTE, 'FACE', instances)
+    if support is not None:
+        attribute = mesh.attributes.new(SUPPORT_ATTRIBUTE, 'FLOAT', 'FACE')
+        attribute.data.foreach_set("value", np.nan_to_num(np.asarray(support, np.float32), nan=0.0))
+    if point_counts is not None:
+        set_int_attribute(mesh, POINT_COUNT_ATTRIBUTE, 'FACE', point_counts)
     present, slots = np.unique(labels, return_inverse=True)
     for label in present:
         mesh.materials.append(class_material(*classes.lookup(int(label))))

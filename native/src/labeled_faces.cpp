@@ -85,10 +85,14 @@ void LabeledFaces::label_all(const TriMesh& mesh, const Params& params) {
     int k = 0;
     for (auto v : mesh.fv_range(f)) c[k++] = to_eigen(mesh.point(v));
   };
+  // The rule's density model first: fitted on every live face and its points.
   DensityFit fit;
   Vec3 c[3];
-  for (auto f : mesh.faces())
-    if (!mesh.status(f).deleted()) corners(f, c), fit.add(c[0], c[1], c[2], points(f).size());
+  for (auto f : mesh.faces()) {
+    if (mesh.status(f).deleted()) continue;
+    corners(f, c);
+    fit.add(c[0], c[1], c[2], points(f).size());
+  }
   rule_ = LabelRule(params.occupancy, fit.model(params.occupancy), params.min_occupancy);
   sq_distance_.assign(points_.size(), 0);
   label_.assign(mesh.n_faces(), kNoLabel);
