@@ -64,12 +64,13 @@ DensityModel DensityFit::model(Occupancy occupancy) const {
     model.band_density_[b] = shrunk(band_points[b], band_area[b], model.mean_);
 
   // Columns of kCellPoints points at the mesh's density per unit of footprint
-  // (points over the footprint's area), at most kMaxCells of them.
-  constexpr double kMaxCells = 1 << 20;
-  const double footprint = std::max((x_hi - x_lo) * (y_hi - y_lo), 0.0);
-  double size = std::sqrt(DensityModel::kCellPoints * footprint / points_);
-  if (!(size > 0)) size = 1;  // all faces in one vertical line or point: one column
-  size = std::max(size, std::sqrt(footprint / kMaxCells));
+  // (points over the footprint's area), at most kMaxSide along x and y (a mesh
+  // of vertical faces only has no footprint: its extent sets the size).
+  constexpr double kMaxSide = 1024;
+  const double footprint = (x_hi - x_lo) * (y_hi - y_lo);
+  double size = std::max(std::sqrt(DensityModel::kCellPoints * footprint / points_),
+                         std::max(x_hi - x_lo, y_hi - y_lo) / kMaxSide);
+  if (!(size > 0)) size = 1;  // all face centres on one vertical line: one column
   model.x0_ = x_lo, model.y0_ = y_lo, model.cell_size_ = size;
   model.columns_ = static_cast<std::size_t>(std::floor((x_hi - x_lo) / size)) + 1;
   model.rows_ = static_cast<std::size_t>(std::floor((y_hi - y_lo) / size)) + 1;

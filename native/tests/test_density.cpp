@@ -205,3 +205,14 @@ TEST(Density, APaperModelIsItsDensityTimesTheArea) {
   EXPECT_EQ(rule.label(labels, 1, Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 0, 5)), kUnknown);
   EXPECT_EQ(rule.label(labels, 0, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0.2)), kNoLabel);
 }
+
+TEST(Density, AMeshOfVerticalFacesOnlyHasColumnsToo) {
+  // No footprint: a wall 1e6 units long (the local frame allows such extents) in unit quads.
+  QuadMesh q;
+  for (int i = 0; i < 50; ++i) q.quad(Vec3(0, i * 20000.0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1));
+  std::vector<int> count(q.mesh.faces.size(), 3);
+  const DensityModel model = fit(q, count, Occupancy::Auto);
+  EXPECT_NEAR(model.mean(), 6, 1e-9);
+  for (std::size_t f = 0; f < count.size(); ++f)
+    EXPECT_NEAR(model.expected(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2)), 3, 0.5) << f;
+}
