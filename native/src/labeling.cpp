@@ -1,6 +1,7 @@
 #include "labeling.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -26,25 +27,20 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::vector<std::vector<int>> values(n);
-  std::size_t associated = 0;
   for (std::size_t i = 0; i < point_face.size(); ++i) {
     if (point_face[i] < 0) continue;
     if (point_face[i] >= n) throw InputError("label_faces: point associated with a face out of range");
     values[point_face[i]].push_back(
         static_cast<int>(std::lower_bound(distinct.begin(), distinct.end(), point_values[i]) - distinct.begin()));
-    ++associated;
   }
 
-  std::vector<double> area(n);
-  double total_area = 0;
-  for (int f = 0; f < n; ++f) {
-    const Face& t = mesh.faces[f];
-    area[f] = triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-    total_area += area[f];
-  }
-  const LabelRule rule{total_area > 0 ? associated / total_area : 0, options.min_occupancy};
+  const auto corner = [&](int f, int k) -> const Vec3& { return mesh.vertices[mesh.faces[f][k]]; };
+  DensityFit fit;
+  for (int f = 0; f < n; ++f) fit.add(corner(f, 0), corner(f, 1), corner(f, 2), values[f].size());
+  const LabelRule rule(options.occupancy, fit.model(options.occupancy), options.min_occupancy);
   std::vector<int> label(n);
-  for (int f = 0; f < n; ++f) label[f] = rule.label(values[f].data(), values[f].size(), area[f]);
+  for (int f = 0; f < n; ++f)
+    label[f] = rule.label(values[f].data(), values[f].size(), corner(f, 0), corner(f, 1), corner(f, 2));
 
   // Shared edge length of each kNoLabel face with its neighbours.
   std::vector<std::vector<std::pair<int, double>>> neighbours(n);
@@ -60,6 +56,27 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   });
   for (int& l : label) l = l == kNoLabel || l == kUnknown ? options.unknown : distinct[l];
   return label;
+}
+
+FaceSupport face_support(const std::vector<int>& face_values, const std::vector<int>& point_face,
+                         const std::vector<int>& point_values) {
+  if (point_face.size() != point_values.size())
+    throw InputError("face_support: " + std::to_string(point_face.size()) + " point faces for " +
+                     std::to_string(point_values.size()) + " values");
+  const std::size_t n = face_values.size();
+  std::vector<int> agree(n, 0);
+  FaceSupport support{std::vector<float>(n), std::vector<int>(n, 0)};
+  for (std::size_t i = 0; i < point_face.size(); ++i) {
+    const int f = point_face[i];
+    if (f < 0) continue;
+    if (static_cast<std::size_t>(f) >= n) throw InputError("face_support: point associated with a face out of range");
+    ++support.count[f];
+    agree[f] += point_values[i] == face_values[f];
+  }
+  for (std::size_t f = 0; f < n; ++f)
+    support.share[f] = support.count[f] > 0 ? static_cast<float>(static_cast<double>(agree[f]) / support.count[f])
+                                            : std::numeric_limits<float>::quiet_NaN();
+  return support;
 }
 
 }  // namespace semcollapse

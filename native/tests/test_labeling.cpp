@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "adjacency.hpp"
 #include "semcollapse/errors.hpp"
 #include "labeling.hpp"
@@ -19,7 +21,12 @@ struct Votes {
   }
 };
 
-std::vector<int> label(const Mesh& mesh, const Votes& votes) { return label_faces(mesh, votes.face, votes.value, {}); }
+/// The final labels by the paper's rule (one density for the mesh), or another occupancy.
+std::vector<int> label(const Mesh& mesh, const Votes& votes, Occupancy occupancy = Occupancy::Paper) {
+  LabelingOptions options;
+  options.occupancy = occupancy;
+  return label_faces(mesh, votes.face, votes.value, options);
+}
 
 /// A row of quads between x[i] and x[i + 1], 0 <= y <= 1; quad i holds faces 2i and 2i + 1.
 Mesh strip(const std::vector<double>& x) {
@@ -125,6 +132,38 @@ TEST(Labeling, TinyFaceWithoutLabeledNeighbourIsUnknown) {
   votes.add(1, 1, 30);
   votes.add(5, 2);
   EXPECT_EQ(label(mesh, votes), (std::vector<int>{1, 1, -1, -1, -1, -1, -1}));
+}
+
+TEST(Labeling, AutoCallsAnEmptyFaceUnknownOnlyWhereThatIsNoChance) {
+  // Ten unit quads, one point of value 3 per unit area but none on face 9.
+  const Mesh sparse = strip({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+  Votes votes;
+  for (int f = 0; f < 20; ++f)
+    if (f != 9) votes.add(f, 3);
+  // Half a point expected: the paper's rule and Auto fill it from its neighbours.
+  EXPECT_EQ(label(sparse, votes, Occupancy::Auto), std::vector<int>(20, 3));
+  Votes dense;  // eight points expected on each face, none on face 9: a hole
+  for (int f = 0; f < 20; ++f)
+    if (f != 9) dense.add(f, 3, 8);
+  for (Occupancy occupancy : {Occupancy::Paper, Occupancy::Auto})
+    EXPECT_EQ(label(sparse, dense, occupancy)[9], -1) << enum_name(occupancy);
+  Votes few;  // two points expected, none on face 9: as likely by chance as not
+  for (int f = 0; f < 20; ++f)
+    if (f != 9) few.add(f, 3, 2);
+  EXPECT_EQ(label(sparse, few, Occupancy::Paper)[9], -1);
+  EXPECT_EQ(label(sparse, few, Occupancy::Auto)[9], 3);
+}
+
+TEST(Labeling, FaceSupportIsTheShareOfPointsCarryingTheFacesLabel) {
+  // Face 0: three of four points agree; face 1: unknown (-1), whose value no point has;
+  // face 2: no point.
+  const FaceSupport support = face_support({5, -1, 7}, {0, 0, 0, 0, 1, 1, -1}, {5, 5, 9, 5, 5, 9, 7});
+  EXPECT_EQ(support.count, (std::vector<int>{4, 2, 0}));
+  EXPECT_FLOAT_EQ(support.share[0], 0.75f);
+  EXPECT_EQ(support.share[1], 0.0f);
+  EXPECT_TRUE(std::isnan(support.share[2]));
+  EXPECT_THROW(face_support({5}, {0, 0}, {5}), InputError);
+  EXPECT_THROW(face_support({5}, {1}, {5}), InputError);
 }
 
 TEST(Labeling, RejectsMismatchedInputs) {

@@ -10,6 +10,7 @@ __version__: str
 _Float = npt.NDArray[np.float64]
 _Int = npt.NDArray[np.int32]
 _Boundaries = Literal["label", "instance", "both"]
+_Occupancy = Literal["paper", "auto"]
 
 class Cancelled(Exception): ...
 
@@ -41,6 +42,7 @@ class Params:
     point_fraction: float
     boundaries: _Boundaries
     lock_border: bool
+    occupancy: _Occupancy
     min_occupancy: float
     unknown_label: int
     target_edges: int
@@ -51,7 +53,7 @@ class Params:
     def __init__(self) -> None: ...
     def validate(self) -> None: ...
 
-param_table: tuple[dict[str, str], ...]
+param_table: tuple[dict[str, Any], ...]
 metric_fields: tuple[str, ...]
 
 def preset(name: str) -> Params: ...
@@ -82,14 +84,15 @@ class ClassTable:
 
 def simplify(vertices: _Float, faces: _Int, points: _Float, labels: _Int, instances: _Int | None,
              locked: npt.NDArray[np.uint8] | None, params: Params, progress: Progress) -> dict[str, Any]: ...
-def label_faces(vertices: _Float, faces: _Int, points: _Float, labels: _Int, min_occupancy: float,
-                unknown: int) -> _Int: ...
+def label_faces(vertices: _Float, faces: _Int, points: _Float, labels: _Int, occupancy: _Occupancy,
+                min_occupancy: float, unknown: int) -> _Int: ...
 def evaluate(original_vertices: _Float, original_faces: _Int, points: _Float, labels: _Int,
              result_vertices: _Float, result_faces: _Int, result_face_labels: _Int, samples: int, seed: int,
              unknown: int) -> dict[str, Any]: ...
 def read_mesh(path: str) -> dict[str, Any]: ...
 def read_points(path: str, label_property: str, instance_property: str) -> dict[str, Any]: ...
 def write_mesh(path: str, vertices: _Float, faces: _Int, face_labels: _Int | None, face_instances: _Int | None,
+               face_label_support: npt.NDArray[np.float32] | None, face_point_counts: _Int | None,
                classes: ClassTable, double_precision: bool) -> None: ...
 def write_points(path: str, points: _Float, labels: _Int, instances: _Int | None) -> None: ...
 def write_gltf(path: str, vertices: _Float, faces: _Int, face_labels: _Int | None, face_instances: _Int | None,
