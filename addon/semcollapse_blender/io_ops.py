@@ -70,7 +70,7 @@ class SEMCOLLAPSE_OT_import_mesh(bpy.types.Operator, ImportHelper):
                                   scene_io.import_offset(context.scene, mesh.vertices))
         if classes is not None:
             scene_io.label_faces(obj.data, mesh.face_labels, mesh.face_instances, classes,
-                                 mesh.face_label_support, mesh.face_point_counts)
+                                 mesh.face_label_share, mesh.face_point_counts)
         # Files may hold degenerate faces; validate() drops them (with their attributes).
         repaired = " (invalid faces removed)" if obj.data.validate() else ""
         scene_io.select_only(context, obj)
@@ -103,8 +103,8 @@ class SEMCOLLAPSE_OT_export_mesh(bpy.types.Operator, ExportHelper):
         labels = scene_io.int_values(obj.data, scene_io.LABEL_ATTRIBUTE)[polygons]
         instances = (scene_io.int_values(obj.data, scene_io.INSTANCE_ATTRIBUTE)[polygons]
                      if scene_io.INSTANCE_ATTRIBUTE in attributes else None)
-        support = (scene_io.float_values(obj.data, scene_io.SUPPORT_ATTRIBUTE)[polygons]
-                   if scene_io.SUPPORT_ATTRIBUTE in attributes else None)
+        support = (scene_io.float_values(obj.data, scene_io.SHARE_ATTRIBUTE)[polygons]
+                   if scene_io.SHARE_ATTRIBUTE in attributes else None)
         counts = (scene_io.int_values(obj.data, scene_io.POINT_COUNT_ATTRIBUTE)[polygons]
                   if scene_io.POINT_COUNT_ATTRIBUTE in attributes else None)
         if support is not None and counts is not None:
@@ -112,7 +112,7 @@ class SEMCOLLAPSE_OT_export_mesh(bpy.types.Operator, ExportHelper):
         try:
             sc.write_mesh(self.filepath, scene_io.world_vertices(obj), faces, labels, instances,
                           classes=settings.class_table(context.scene.semcollapse),
-                          double_precision=self.double_precision, face_label_support=support,
+                          double_precision=self.double_precision, face_label_share=support,
                           face_point_counts=counts)
         except (OSError, ValueError) as error:
             self.report({'ERROR'}, f"Cannot write {self.filepath}: {error}")

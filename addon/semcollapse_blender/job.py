@@ -224,7 +224,7 @@ class Job:
         obj[SOURCE_PROPERTY] = mesh_obj.name
         obj[RUN_PROPERTY] = {"input_faces": len(self.faces), "seconds": self.seconds}
         scene_io.label_faces(obj.data, r.face_labels, r.face_instances, self.classes,
-                             r.face_label_support, r.face_point_counts)
+                             r.face_label_share, r.face_point_counts)
         mesh_obj.hide_render = True
         if context.view_layer.objects.get(mesh_obj.name):
             mesh_obj.hide_set(True)

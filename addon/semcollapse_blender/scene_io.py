@@ -15,7 +15,7 @@ INSTANCE_ATTRIBUTE = "instance_id"
 # A label's confidence, named as the PLY face properties: the share of the face's points that
 # carry its label and their number. Blender's mesh validation turns NaN into 0, so a face without
 # points has support 0 here (its point_count 0 tells it apart); the PLY export writes NaN again.
-SUPPORT_ATTRIBUTE = "label_support"
+SHARE_ATTRIBUTE = "label_share"
 POINT_COUNT_ATTRIBUTE = "point_count"
 CLASS_COLOR_ATTRIBUTE = "class_color"
 OFFSET_PROPERTY = "semcollapse_offset"
@@ -130,14 +130,14 @@ def color_points(mesh, labels, classes):
 
 
 def label_faces(mesh, labels, instances, classes, support=None, point_counts=None):
-    """Face attributes semantic_label (and instance_id, label_support, point_count when given),
+    """Face attributes semantic_label (and instance_id, label_share, point_count when given),
     one material per class present and each polygon's material_index. Every array has one value
     per polygon."""
     set_int_attribute(mesh, LABEL_ATTRIBUTE, 'FACE', labels)
     if instances is not None:
         set_int_attribute(mesh, INSTANCE_ATTRIBUTE, 'FACE', instances)
     if support is not None:
-        attribute = mesh.attributes.new(SUPPORT_ATTRIBUTE, 'FLOAT', 'FACE')
+        attribute = mesh.attributes.new(SHARE_ATTRIBUTE, 'FLOAT', 'FACE')
         attribute.data.foreach_set("value", np.nan_to_num(np.asarray(support, np.float32), nan=0.0))
     if point_counts is not None:
         set_int_attribute(mesh, POINT_COUNT_ATTRIBUTE, 'FACE', point_counts)

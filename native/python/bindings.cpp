@@ -87,7 +87,7 @@ py::dict mesh_dict(const Mesh& mesh) {
   d["faces"] = from_faces(mesh.faces);
   d["face_labels"] = from_ints(mesh.face_labels);
   d["face_instances"] = from_ints(mesh.face_instances);
-  d["face_label_support"] = from_floats(mesh.face_label_support);
+  d["face_label_share"] = from_floats(mesh.face_label_share);
   d["face_point_counts"] = from_ints(mesh.face_point_counts);
   d["double_precision"] = mesh.double_precision;
   return d;
@@ -341,12 +341,12 @@ void bind_io(py::module_& m) {
       "write_mesh",
       [](const std::string& path, const Array<double>& vertices, const Array<int>& faces,
          const std::optional<Array<int>>& face_labels, const std::optional<Array<int>>& face_instances,
-         const std::optional<Array<float>>& face_label_support, const std::optional<Array<int>>& face_point_counts,
+         const std::optional<Array<float>>& face_label_share, const std::optional<Array<int>>& face_point_counts,
          const ClassTable& classes, bool double_precision) {
         Mesh mesh = make_mesh(vertices, faces, face_labels, face_instances);
-        if (face_label_support)
-          mesh.face_label_support.assign(face_label_support->data(),
-                                         face_label_support->data() + face_label_support->size());
+        if (face_label_share)
+          mesh.face_label_share.assign(face_label_share->data(),
+                                         face_label_share->data() + face_label_share->size());
         mesh.face_point_counts = to_ints(face_point_counts, "face_point_counts");
         validate(mesh);
         mesh.double_precision = double_precision;
@@ -354,7 +354,7 @@ void bind_io(py::module_& m) {
         write_mesh(path, mesh, classes);
       },
       py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("face_labels"), py::arg("face_instances"),
-      py::arg("face_label_support"), py::arg("face_point_counts"), py::arg("classes"), py::arg("double_precision"));
+      py::arg("face_label_share"), py::arg("face_point_counts"), py::arg("classes"), py::arg("double_precision"));
 
   m.def(
       "write_points",

@@ -511,7 +511,7 @@ Mesh read_ply_mesh(const std::string& path, const std::string& bytes) {
     throw InputError(path + ": element 'face' has no list property 'vertex_indices'");
   const int label = find_property(*face, {"label"});
   const int instance = find_property(*face, {"instance"});
-  const int support = find_property(*face, {"label_support"});
+  const int support = find_property(*face, {"label_share"});
   const int count = find_property(*face, {"point_count"});
   for (const int index : {label, instance, support, count})
     if (index >= 0) require_scalar(path, *face, index);
@@ -545,7 +545,7 @@ Mesh read_ply_mesh(const std::string& path, const std::string& bytes) {
           previous = current;
           if (label >= 0) mesh.face_labels.push_back(to_int(row.values[label], "label"));
           if (instance >= 0) mesh.face_instances.push_back(to_int(row.values[instance], "instance"));
-          if (support >= 0) mesh.face_label_support.push_back(static_cast<float>(row.values[support]));
+          if (support >= 0) mesh.face_label_share.push_back(static_cast<float>(row.values[support]));
           if (count >= 0) mesh.face_point_counts.push_back(to_int(row.values[count], "point_count"));
         }
       });
@@ -606,17 +606,17 @@ void write_mesh(const std::string& path, const Mesh& mesh, const ClassTable& cla
   check_storable(path, mesh.vertices, mesh.double_precision, "vertex");
   check_length(path, mesh.face_labels.size(), mesh.faces.size(), "face_labels", "faces", true);
   check_length(path, mesh.face_instances.size(), mesh.faces.size(), "face_instances", "faces", true);
-  check_length(path, mesh.face_label_support.size(), mesh.faces.size(), "face_label_support", "faces", true);
+  check_length(path, mesh.face_label_share.size(), mesh.faces.size(), "face_label_share", "faces", true);
   check_length(path, mesh.face_point_counts.size(), mesh.faces.size(), "face_point_counts", "faces", true);
   const bool instances = !mesh.face_instances.empty();
-  const bool support = !mesh.face_label_support.empty(), counts = !mesh.face_point_counts.empty();
+  const bool support = !mesh.face_label_share.empty(), counts = !mesh.face_point_counts.empty();
   std::string out = header_start(binary, mesh.vertices.size());
   for (const char* axis : {"x", "y", "z"})
     out += std::string("property ") + (mesh.double_precision ? "double " : "float ") + axis + "\n";
   out += "element face " + std::to_string(mesh.faces.size()) + "\n";
   out += "property list uchar int vertex_indices\nproperty int label\n";
   if (instances) out += "property int instance\n";
-  if (support) out += "property float label_support\n";
+  if (support) out += "property float label_share\n";
   if (counts) out += "property int point_count\n";
   out += "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
   DataWriter data(out, binary);
@@ -638,7 +638,7 @@ void write_mesh(const std::string& path, const Mesh& mesh, const ClassTable& cla
     for (const int index : mesh.faces[f]) data.put(std::int32_t{index});
     data.put(std::int32_t{label});
     if (instances) data.put(std::int32_t{mesh.face_instances[f]});
-    if (support) data.put(mesh.face_label_support[f]);
+    if (support) data.put(mesh.face_label_share[f]);
     if (counts) data.put(std::int32_t{mesh.face_point_counts[f]});
     for (const std::uint8_t channel : colour->second) data.put(channel);
     data.end_row();

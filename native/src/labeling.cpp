@@ -58,18 +58,18 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   return label;
 }
 
-FaceSupport face_support(const std::vector<int>& face_values, const std::vector<int>& point_face,
+FaceConfidence face_confidence(const std::vector<int>& face_values, const std::vector<int>& point_face,
                          const std::vector<int>& point_values) {
   if (point_face.size() != point_values.size())
-    throw InputError("face_support: " + std::to_string(point_face.size()) + " point faces for " +
+    throw InputError("face_confidence: " + std::to_string(point_face.size()) + " point faces for " +
                      std::to_string(point_values.size()) + " values");
   const std::size_t n = face_values.size();
   std::vector<int> agree(n, 0);
-  FaceSupport support{std::vector<float>(n), std::vector<int>(n, 0)};
+  FaceConfidence support{std::vector<float>(n), std::vector<int>(n, 0)};
   for (std::size_t i = 0; i < point_face.size(); ++i) {
     const int f = point_face[i];
     if (f < 0) continue;
-    if (static_cast<std::size_t>(f) >= n) throw InputError("face_support: point associated with a face out of range");
+    if (static_cast<std::size_t>(f) >= n) throw InputError("face_confidence: point associated with a face out of range");
     ++support.count[f];
     agree[f] += point_values[i] == face_values[f];
   }

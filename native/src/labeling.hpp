@@ -30,11 +30,11 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
 /// How well each face's points support its value: of face f, count[f] points are
 /// associated with it and share[f] of them carry face_values[f] (0 for a face whose
 /// value no point has, such as unknown; NaN for a face without points).
-struct FaceSupport {
+struct FaceConfidence {
   std::vector<float> share;
   std::vector<int> count;
 };
-FaceSupport face_support(const std::vector<int>& face_values, const std::vector<int>& point_face,
+FaceConfidence face_confidence(const std::vector<int>& face_values, const std::vector<int>& point_face,
                          const std::vector<int>& point_values);
 
 }  // namespace semcollapse

@@ -90,7 +90,7 @@ void validate(const Mesh& mesh) {
         throw InputError("face " + std::to_string(i) + " refers to vertex " + std::to_string(v) + " of " +
                          std::to_string(n));
   for (const std::size_t size : {mesh.face_labels.size(), mesh.face_instances.size(),
-                                 mesh.face_label_support.size(), mesh.face_point_counts.size()})
+                                 mesh.face_label_share.size(), mesh.face_point_counts.size()})
     if (size != 0 && size != mesh.faces.size())
       throw InputError("the mesh has " + std::to_string(size) + " face values for " +
                        std::to_string(mesh.faces.size()) + " faces");

@@ -137,8 +137,8 @@ Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, co
       associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads);
   const LabelingOptions labeling{params.occupancy, params.min_occupancy, params.unknown_label};
   mesh.face_labels = label_faces(mesh, point_face, points.labels, labeling);
-  FaceSupport support = face_support(mesh.face_labels, point_face, points.labels);
-  mesh.face_label_support = std::move(support.share);
+  FaceConfidence support = face_confidence(mesh.face_labels, point_face, points.labels);
+  mesh.face_label_share = std::move(support.share);
   mesh.face_point_counts = std::move(support.count);
   if (!points.instances.empty()) mesh.face_instances = label_faces(mesh, point_face, points.instances, labeling);
   translate(mesh.vertices, origin);

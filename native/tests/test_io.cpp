@@ -726,23 +726,23 @@ TEST_F(IoWrite, MeshRoundTrips) {
 
 TEST_F(IoWrite, LabelSupportAndPointCountsRoundTrip) {
   Mesh mesh = sample_mesh();
-  mesh.face_label_support = {0.75f, std::numeric_limits<float>::quiet_NaN()};
+  mesh.face_label_share = {0.75f, std::numeric_limits<float>::quiet_NaN()};
   mesh.face_point_counts = {4, 0};
   for (const bool binary : {true, false}) {
     const std::string file = path(binary ? "support.ply" : "support_ascii.ply");
     write_mesh(file, mesh, ClassTable::asprs(), binary);
-    EXPECT_NE(read_bytes(file).find("property float label_support\nproperty int point_count\n"), std::string::npos);
+    EXPECT_NE(read_bytes(file).find("property float label_share\nproperty int point_count\n"), std::string::npos);
     const Mesh back = read_mesh(file);
     EXPECT_EQ(back.face_labels, mesh.face_labels) << binary;
-    ASSERT_EQ(back.face_label_support.size(), 2u);
-    EXPECT_EQ(back.face_label_support[0], 0.75f);
-    EXPECT_TRUE(std::isnan(back.face_label_support[1]));  // a face without points
+    ASSERT_EQ(back.face_label_share.size(), 2u);
+    EXPECT_EQ(back.face_label_share[0], 0.75f);
+    EXPECT_TRUE(std::isnan(back.face_label_share[1]));  // a face without points
     EXPECT_EQ(back.face_point_counts, mesh.face_point_counts);
   }
   // Files without them read as before: no values.
   const std::string plain = path("plain.ply");
   write_mesh(plain, sample_mesh(), ClassTable::asprs());
-  EXPECT_TRUE(read_mesh(plain).face_label_support.empty());
+  EXPECT_TRUE(read_mesh(plain).face_label_share.empty());
   EXPECT_TRUE(read_mesh(plain).face_point_counts.empty());
   mesh.face_point_counts = {1};
   expect_input_error([&] { write_mesh(plain, mesh, ClassTable()); }, plain, "face_point_counts has 1 entries for 2 faces");

@@ -154,16 +154,16 @@ TEST(Labeling, AutoCallsAnEmptyFaceUnknownOnlyWhereThatIsNoChance) {
   EXPECT_EQ(label(sparse, few, Occupancy::Auto)[9], 3);
 }
 
-TEST(Labeling, FaceSupportIsTheShareOfPointsCarryingTheFacesLabel) {
+TEST(Labeling, FaceConfidenceIsTheShareOfPointsCarryingTheFacesLabel) {
   // Face 0: three of four points agree; face 1: unknown (-1), whose value no point has;
   // face 2: no point.
-  const FaceSupport support = face_support({5, -1, 7}, {0, 0, 0, 0, 1, 1, -1}, {5, 5, 9, 5, 5, 9, 7});
+  const FaceConfidence support = face_confidence({5, -1, 7}, {0, 0, 0, 0, 1, 1, -1}, {5, 5, 9, 5, 5, 9, 7});
   EXPECT_EQ(support.count, (std::vector<int>{4, 2, 0}));
   EXPECT_FLOAT_EQ(support.share[0], 0.75f);
   EXPECT_EQ(support.share[1], 0.0f);
   EXPECT_TRUE(std::isnan(support.share[2]));
-  EXPECT_THROW(face_support({5}, {0, 0}, {5}), InputError);
-  EXPECT_THROW(face_support({5}, {1}, {5}), InputError);
+  EXPECT_THROW(face_confidence({5}, {0, 0}, {5}), InputError);
+  EXPECT_THROW(face_confidence({5}, {1}, {5}), InputError);
 }
 
 TEST(Labeling, RejectsMismatchedInputs) {

@@ -29,8 +29,8 @@ class Mesh(Record):
     """(M,) int32 semantic labels, or None when the file has none."""
     face_instances: IntArray | None
     """(M,) int32 instance ids, or None when the file has none."""
-    face_label_support: ShareArray | None
-    """(M,) float32 face property ``label_support`` (share of a face's points that carry its
+    face_label_share: ShareArray | None
+    """(M,) float32 face property ``label_share`` (share of a face's points that carry its
     label, NaN for a face without points), or None when the file has none."""
     face_point_counts: IntArray | None
     """(M,) int32 face property ``point_count`` (points associated with each face), or None."""
@@ -64,8 +64,8 @@ def _existing(path: PathLike) -> str:
 def read_mesh(path: PathLike) -> Mesh:
     """Reads a PLY triangle mesh (ascii or binary; polygons are fan-triangulated).
 
-    Face properties ``label``, ``instance``, ``label_support`` and ``point_count``, when
-    present, become face_labels, face_instances, face_label_support and face_point_counts.
+    Face properties ``label``, ``instance``, ``label_share`` and ``point_count``, when
+    present, become face_labels, face_instances, face_label_share and face_point_counts.
     FileNotFoundError for a missing file, ValueError for a bad one.
     """
     return Mesh(**_core.read_mesh(_existing(path)))
@@ -144,18 +144,18 @@ def labeled_mesh_arguments(vertices: Any, faces: Any, face_labels: Any, face_ins
 
 def write_mesh(path: PathLike, vertices: Any, faces: Any, face_labels: Any, face_instances: Any = None,
                classes: ClassTable | None = None, double_precision: bool = False, *,
-               face_label_support: Any = None, face_point_counts: Any = None) -> None:
+               face_label_share: Any = None, face_point_counts: Any = None) -> None:
     """Writes a binary PLY mesh with per-face ``label`` (and ``instance``) and class colours.
 
     face_labels may be None (every face is then written with label -1). classes
     gives the face colours (default: generated per label). Vertices are stored as
-    float32 unless double_precision. face_label_support and face_point_counts (as a
-    Result has them) become the float face property ``label_support`` and the int
+    float32 unless double_precision. face_label_share and face_point_counts (as a
+    Result has them) become the float face property ``label_share`` and the int
     ``point_count``. The file appears complete or not at all.
     """
     vertices, faces, face_labels, face_instances, classes = labeled_mesh_arguments(
         vertices, faces, face_labels, face_instances, classes)
-    support = _arrays.optional_shares("face_label_support", face_label_support, len(faces))
+    support = _arrays.optional_shares("face_label_share", face_label_share, len(faces))
     counts = _arrays.optional_per_item("face_point_counts", face_point_counts, len(faces), "face")
     _core.write_mesh(os.fspath(path), vertices, faces, face_labels, face_instances, support, counts,
                      classes._native, bool(double_precision))

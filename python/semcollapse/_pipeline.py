@@ -108,7 +108,7 @@ class Result(Record):
     """(M,) int32; Params.unknown_label for faces with too few points."""
     face_instances: IntArray | None
     """(M,) int32, or None when no instances were given."""
-    face_label_support: ShareArray
+    face_label_share: ShareArray
     """(M,) float32 share of each face's points (nearest to it in the result) that carry its
     label: a label's confidence; 0 for an unknown face, NaN for a face without points."""
     face_point_counts: IntArray
@@ -214,5 +214,5 @@ def simplify(vertices: Any, faces: Any, points: Any, labels: Any, *, instances: 
     out = _watch(lambda: _core.simplify(vertices, faces, points, labels, instances, locked, run, native),
                  native, progress, cancel)
     return Result(vertices=out["vertices"], faces=out["faces"], face_labels=out["face_labels"],
-                  face_instances=out["face_instances"], face_label_support=out["face_label_support"],
+                  face_instances=out["face_instances"], face_label_share=out["face_label_share"],
                   face_point_counts=out["face_point_counts"], stats=RunStats(**out["stats"]))

@@ -63,8 +63,8 @@ def test_import_ply_at_national_grid_coordinates(blender, tmp_path):
     """)
 
 
-def test_label_support_and_point_counts_survive_import_and_export(blender, tmp_path):
-    """The PLY face properties label_support and point_count become face attributes and back."""
+def test_label_share_and_point_counts_survive_import_and_export(blender, tmp_path):
+    """The PLY face properties label_share and point_count become face attributes and back."""
     blender.script(f"""
         import numpy as np
         from bpy_scene import attribute, empty_scene
@@ -72,10 +72,10 @@ def test_label_support_and_point_counts_survive_import_and_export(blender, tmp_p
         vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]], dtype=float)
         faces = np.array([[0, 1, 2], [1, 3, 2]], dtype=np.int32)
         sc.write_mesh({str(tmp_path / "in.ply")!r}, vertices, faces, [2, 6],
-                      face_label_support=[0.75, np.nan], face_point_counts=[4, 0])
+                      face_label_share=[0.75, np.nan], face_point_counts=[4, 0])
         bpy.ops.semcollapse.import_mesh(filepath={str(tmp_path / "in.ply")!r})
         mesh = bpy.context.active_object.data
-        support = mesh.attributes["label_support"]
+        support = mesh.attributes["label_share"]
         assert (support.domain, support.data_type) == ('FACE', 'FLOAT')
         values = np.empty(2, np.float32)
         support.data.foreach_get("value", values)
@@ -84,7 +84,7 @@ def test_label_support_and_point_counts_survive_import_and_export(blender, tmp_p
         bpy.ops.semcollapse.export_mesh(filepath={str(tmp_path / "out.ply")!r})
         back = sc.read_mesh({str(tmp_path / "out.ply")!r})
         assert back.face_labels.tolist() == [2, 6] and back.face_point_counts.tolist() == [4, 0]
-        assert back.face_label_support[0] == 0.75 and np.isnan(back.face_label_support[1])
+        assert back.face_label_share[0] == 0.75 and np.isnan(back.face_label_share[1])
     """)
 
 
@@ -152,9 +152,9 @@ def test_simplify_matches_library(blender, request, scene):
         assert mesh.attributes["semantic_label"].domain == 'FACE'
         assert np.array_equal(attribute(mesh, "point_count"), expected.face_point_counts)
         support = np.empty(len(mesh.polygons), np.float32)
-        mesh.attributes["label_support"].data.foreach_get("value", support)
-        assert mesh.attributes["label_support"].domain == 'FACE'
-        assert np.array_equal(support, np.nan_to_num(expected.face_label_support, nan=0.0))
+        mesh.attributes["label_share"].data.foreach_get("value", support)
+        assert mesh.attributes["label_share"].domain == 'FACE'
+        assert np.array_equal(support, np.nan_to_num(expected.face_label_share, nan=0.0))
 
         table = sc.ClassTable.asprs()
         present = np.unique(expected.face_labels)

@@ -77,19 +77,19 @@ def test_bad_file_is_value_error(tmp_path):
             read(path)
 
 
-def test_label_support_and_point_counts_round_trip(tmp_path):
+def test_label_share_and_point_counts_round_trip(tmp_path):
     vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]], dtype=float)
     faces = np.array([[0, 1, 2], [1, 3, 2]], dtype=np.int32)
     path = tmp_path / "support.ply"
-    sc.write_mesh(path, vertices, faces, [2, -1], face_label_support=[0.5, np.nan], face_point_counts=[6, 0])
+    sc.write_mesh(path, vertices, faces, [2, -1], face_label_share=[0.5, np.nan], face_point_counts=[6, 0])
     mesh = sc.read_mesh(path)
-    assert mesh.face_label_support.dtype == np.float32 and mesh.face_label_support[0] == 0.5
-    assert np.isnan(mesh.face_label_support[1])
+    assert mesh.face_label_share.dtype == np.float32 and mesh.face_label_share[0] == 0.5
+    assert np.isnan(mesh.face_label_share[1])
     assert mesh.face_point_counts.tolist() == [6, 0]
     sc.write_mesh(path, vertices, faces, [2, -1])  # without them: None when read
-    assert sc.read_mesh(path).face_label_support is None and sc.read_mesh(path).face_point_counts is None
-    with pytest.raises(ValueError, match="face_label_support"):
-        sc.write_mesh(path, vertices, faces, [2, -1], face_label_support=[0.5, 1.5])
+    assert sc.read_mesh(path).face_label_share is None and sc.read_mesh(path).face_point_counts is None
+    with pytest.raises(ValueError, match="face_label_share"):
+        sc.write_mesh(path, vertices, faces, [2, -1], face_label_share=[0.5, 1.5])
     with pytest.raises(ValueError, match="face_point_counts"):
         sc.write_mesh(path, vertices, faces, [2, -1], face_point_counts=[1])
 

@@ -52,13 +52,13 @@ def test_face_labels_are_the_majority_of_the_points(plane):
                                   sc.label_faces(result.vertices, result.faces, plane.points, plane.labels))
 
 
-def test_label_support_and_point_counts_are_those_of_the_final_association():
+def test_label_share_and_point_counts_are_those_of_the_final_association():
     """A noisy label moves into a face without shaping it: that face's support drops below 1."""
     scene = make_plane(16, 64)
     labels = scene.labels.copy()
     labels[np.flatnonzero(scene.points[:, 0] > 0.8)[::97]] = 7  # scattered wrong labels
     result = sc.simplify(scene.vertices, scene.faces, scene.points, labels, target_edges=80, params=FAST)
-    support, counts = result.face_label_support, result.face_point_counts
+    support, counts = result.face_label_share, result.face_point_counts
     assert support.dtype == np.float32 and support.shape == (len(result.faces),)
     assert counts.dtype == np.int32 and counts.shape == (len(result.faces),)
     assert counts.sum() == len(scene.points)  # every point is nearest to one face

@@ -24,7 +24,7 @@ struct Mesh {
   std::vector<int> face_instances;  ///< empty, or one per face
   /// Empty, or one per face: the share of the face's points that carry its label
   /// (0 for an unknown face, NaN for a face without points), a label's confidence.
-  std::vector<float> face_label_support;
+  std::vector<float> face_label_share;
   std::vector<int> face_point_counts;  ///< empty, or one per face: the points associated with it
   bool double_precision = false;    ///< the source file stored doubles: write doubles back
 };
