@@ -377,6 +377,8 @@ void print_summary(const sc::Mesh& input, const sc::Result& result, const std::s
                 s.seconds_association, s.seconds_division, s.seconds_collapse, s.seconds_labeling, seconds);
   std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n"
             << "support:   " << s.unsupported_labels << " point labels outvoted by their neighbours\n"
+            << "cloud:     " << s.cloud_offset << " median distance to the surface"
+            << (s.surface_distances ? ": Cg from the points' feet on it\n" : "\n")
             << "division:  " << s.faces_after_division << " faces (" << s.faces_divided << " divided, "
             << s.mixed_faces_left << " still mixed)\n"
             << "output:    " << result.mesh.faces.size() << " faces, " << sc::count_edges(result.mesh) << " edges -> "

@@ -196,6 +196,8 @@ py::dict stats_dict(const RunStats& s) {
   py::dict d;
   d["input_faces"] = s.input_faces;
   d["unsupported_labels"] = s.unsupported_labels;
+  d["cloud_offset"] = s.cloud_offset;
+  d["surface_distances"] = s.surface_distances;
   d["faces_after_division"] = s.faces_after_division;
   d["faces_divided"] = s.faces_divided;
   d["mixed_faces_left"] = s.mixed_faces_left;

@@ -119,12 +119,18 @@ TriangleIndex::Hit TriangleIndex::nearest(const Vec3& p) const {
   return best;
 }
 
-std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points, int threads) {
+std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points, int threads,
+                           std::vector<Vec3>* closest) {
   std::vector<int> face(points.size());
+  if (closest) closest->resize(points.size());
   const auto n = static_cast<long>(points.size());
   // Waking threads costs more than a small input takes.
 #pragma omp parallel for schedule(dynamic, 256) num_threads(thread_count(threads)) if (n > 1024)
-  for (long i = 0; i < n; ++i) face[i] = index.nearest(points[i]).face;
+  for (long i = 0; i < n; ++i) {
+    const TriangleIndex::Hit hit = index.nearest(points[i]);
+    face[i] = hit.face;
+    if (closest) (*closest)[i] = hit.closest;
+  }
   return face;
 }
 

@@ -33,7 +33,9 @@ class TriangleIndex {
   std::vector<int> face_of_;     // original face index of each stored triangle
 };
 
-/// Nearest face of every point, on `threads` workers (0: every core).
-std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points, int threads = 0);
+/// Nearest face of every point, on `threads` workers (0: every core); with
+/// `closest`, also each point's nearest point on the mesh (its foot).
+std::vector<int> associate(const TriangleIndex& index, const std::vector<Vec3>& points, int threads = 0,
+                           std::vector<Vec3>* closest = nullptr);
 
 }  // namespace semcollapse

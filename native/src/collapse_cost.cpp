@@ -27,8 +27,9 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   double cost = params_.delta * ls.residual(x);
   if (!labeled_) return cost;
   const StarState& before = s.before;
-  const StarState after =
+  StarState after =
       s.after.evaluate(x, star.new_faces, star.points, labeled_->cloud(), labeled_->values(), labeled_->rule());
+  if (!labeled_->feet().empty()) after.sq_distance = feet_sq_distance(x, star, s.after);
   s.mislabel_change = after.mislabeled - before.mislabeled;
   // C_g of the paper measures points to faces only: a vertex pushed off the
   // surface where no point lies (beyond a thin ear's rim) costs nothing and
@@ -39,9 +40,33 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
                  params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour));
 }
 
+double CollapseCost::feet_sq_distance(const Star& star) const {
+  const std::vector<Vec3>& feet = labeled_->feet();
+  double sum = 0;
+  for (std::size_t k = 0; k < star.faces.size(); ++k) {
+    const auto& [a, b, c] = star.geometry.faces[k];  // star.faces[k]'s corners
+    for (int p : labeled_->points(star.faces[k])) sum += point_triangle_sq_distance(feet[p], a, b, c);
+  }
+  return sum;
+}
+
+double CollapseCost::feet_sq_distance(const Vec3& x, const Star& star, const StarCosts& after) const {
+  const std::vector<Vec3>& feet = labeled_->feet();
+  const std::vector<int>& face = after.assignment();
+  double sum = 0;
+  for (std::size_t i = 0; i < star.points.size(); ++i) {
+    const NewFace& f = star.new_faces[face[i]];
+    sum += point_triangle_sq_distance(feet[star.points[i]], x, f.b, f.c);
+  }
+  return sum;
+}
+
 StarState CollapseCost::current(const Star& star) const {
   StarState state;
-  for (int p : star.points) state.sq_distance += labeled_->sq_distance(p);
+  if (labeled_->feet().empty())
+    for (int p : star.points) state.sq_distance += labeled_->sq_distance(p);
+  else
+    state.sq_distance = feet_sq_distance(star);
   for (OpenMesh::FaceHandle f : star.faces) {
     state.mislabeled += labeled_->mislabeled(f);
     for (auto he : mesh_.fh_range(f)) {

@@ -30,6 +30,10 @@ class CollapseCost {
 
  private:
   StarState current(const Star& star) const;
+  /// C_g of the star as it is and after the collapse to x (`after` has assigned
+  /// its points), measured from the points' feet on the input surface.
+  double feet_sq_distance(const Star& star) const;
+  double feet_sq_distance(const Vec3& x, const Star& star, const StarCosts& after) const;
   /// How far a new vertex at x leaves the data: its squared distance to the
   /// star's current faces plus, squared, its distance to the star's nearest
   /// point beyond the cloud's mean spacing.

@@ -91,6 +91,12 @@ class LabeledFaces {
   const std::vector<int>& values() const { return values_; }
   bool empty() const { return points_.empty(); }
 
+  /// Each point's nearest point on the input surface, one per point, or none.
+  /// When set, C_g measures these feet instead of the points (Params::surface_distances):
+  /// the points keep their own positions for their faces and labels.
+  void set_feet(std::vector<Vec3> feet) { feet_ = std::move(feet); }
+  const std::vector<Vec3>& feet() const { return feet_; }
+
   /// Lists point i in face point_face[i].
   void assign(const std::vector<int>& point_face);
   std::vector<int>& points(OpenMesh::FaceHandle f);
@@ -115,6 +121,7 @@ class LabeledFaces {
 
   const std::vector<Vec3>& points_;
   const std::vector<int>& values_;
+  std::vector<Vec3> feet_;
   std::vector<std::vector<int>> face_points_;
   std::vector<int> label_, mislabeled_;
   std::vector<double> sq_distance_;

@@ -106,6 +106,29 @@ void check_inputs(const Mesh& input, const PointCloud& cloud, const Params& para
   check_unknown_label(cloud, params.unknown_label);
 }
 
+double mean_edge_length(const Mesh& mesh) {
+  double length = 0;
+  for (const Face& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) length += (mesh.vertices[f[k]] - mesh.vertices[f[(k + 1) % 3]]).norm();
+  return length / (3.0 * mesh.faces.size());
+}
+
+/// The median distance of the points to their feet on the input surface.
+double median_offset(const std::vector<Vec3>& points, const std::vector<Vec3>& feet) {
+  std::vector<double> distance(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) distance[i] = (feet[i] - points[i]).norm();
+  const auto median = distance.begin() + distance.size() / 2;
+  std::nth_element(distance.begin(), median, distance.end());
+  return *median;
+}
+
+/// Params::surface_distances: C_g measures the points' feet on the input surface
+/// when the cloud lies off it, its median distance above this share of the mesh's
+/// mean edge length. A cloud sampled on the surface (the paper's objects: 2e-5 to
+/// 4e-5, float rounding) keeps the paper's C_g on the points, bit for bit; a noisy
+/// one (2 cm on the 1 m mesh of a generated city: 1.4e-2) is measured from its feet.
+constexpr double kOffSurface = 1e-3;
+
 /// Section 6: splits the faces whose points mix labels.
 void divide(TriMesh& tri, LabeledFaces& labeled, const Params& params, const std::vector<char>& locks,
             Progress* progress, RunStats& stats) {
@@ -184,8 +207,16 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
     if (!params.edge_points) svm_points.assign(points.points.size(), 1);
   }
   LabeledFaces labeled(points.points, values);
-  if (params.use_point_cloud)
-    labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads));
+  if (params.use_point_cloud) {
+    std::vector<Vec3> feet;
+    labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads,
+                             params.surface_distances ? &feet : nullptr));
+    if (params.surface_distances) {
+      stats.cloud_offset = median_offset(points.points, feet);
+      stats.surface_distances = stats.cloud_offset > kOffSurface * mean_edge_length(mesh);
+      if (stats.surface_distances) labeled.set_feet(std::move(feet));
+    }
+  }
   stats.seconds_association = clock.lap();
   progress->check();
 

@@ -41,6 +41,44 @@ TEST(Pipeline, SemanticsReduceWrongPointsAgainstGeometricOnly) {
   EXPECT_EQ(complete.mesh.face_labels.size(), complete.mesh.faces.size());
 }
 
+TEST(Pipeline, NoisyCloudsMeasureTheGeometricCostFromTheSurface) {
+  // Points up to 20 cm off the surface (the grid's spacing is 42 cm) hide the
+  // simplification's millimetres from the paper's C_g; their feet on the input
+  // surface do not. C_g alone decides here: no label terms.
+  const Scene s;
+  PointCloud noisy = s.cloud;
+  for (std::size_t i = 0; i < noisy.points.size(); ++i) noisy.points[i].z() += 0.2 * std::sin(12.9898 * i);
+  Params feet = with_edges(Params{}, 150);
+  feet.beta = feet.gamma = 0;
+  feet.segmentation_placement = feet.initial_division = false;
+  Params literal = feet;
+  literal.surface_distances = false;
+  const Result measured = simplify(s.mesh, noisy, feet);
+  EXPECT_TRUE(measured.stats.surface_distances);
+  const Metrics from_feet = evaluate(s.mesh, noisy, measured.mesh);
+  const Metrics from_points = evaluate(s.mesh, noisy, simplify(s.mesh, noisy, literal).mesh);
+  EXPECT_LT(from_feet.mean_distance, 0.6 * from_points.mean_distance);
+}
+
+TEST(Pipeline, CloudsOnTheSurfaceKeepThePapersGeometricCost) {
+  // Points on the input's faces (the paper's objects, within float rounding) are
+  // their own feet: the default must give the paper's result exactly.
+  const Scene s;
+  PointCloud on_faces;
+  for (const Face& f : s.mesh.faces) {
+    const Vec3 c = (s.mesh.vertices[f[0]] + s.mesh.vertices[f[1]] + s.mesh.vertices[f[2]]) / 3;
+    on_faces.points.push_back(c);
+    on_faces.labels.push_back(scene_label(c.x(), c.y()));
+  }
+  Params literal = with_edges(Params{}, 300);
+  literal.surface_distances = false;
+  const Result feet = simplify(s.mesh, on_faces, with_edges(Params{}, 300));
+  EXPECT_FALSE(feet.stats.surface_distances);
+  EXPECT_LT(feet.stats.cloud_offset, 1e-12);
+  EXPECT_EQ(feet.mesh.vertices, simplify(s.mesh, on_faces, literal).mesh.vertices);
+  EXPECT_EQ(feet.mesh.faces.size(), simplify(s.mesh, on_faces, literal).mesh.faces.size());
+}
+
 TEST(Pipeline, LargeOffsetsChangeNothing) {
   const Scene s;
   Scene far = s;

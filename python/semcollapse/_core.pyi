@@ -26,6 +26,7 @@ class Params:
     beta: float
     gamma: float
     delta: float
+    surface_distances: bool
     svm_c: float
     svm_max_error: float
     edge_point_neighbours: int

@@ -80,6 +80,10 @@ class RunStats(Record):
     input_faces: int
     unsupported_labels: int
     """Points whose label too few of their neighbours share: the mesh follows their neighbours' (label_support)."""
+    cloud_offset: float
+    """Median distance of the points to the input surface (0 when not measured)."""
+    surface_distances: bool
+    """Whether Cg measured the points' nearest points on the input surface (the cloud lies off it; surface_distances)."""
     faces_after_division: int
     faces_divided: int
     """Faces the initial division split (paper section 6)."""

@@ -9,7 +9,8 @@ SIMPLIFY_OPTIONS = [
     *[f"--lambda{i}" for i in range(1, 8)], "--svm-c", "--svm-max-error", "--edge-point-neighbours",
     "--label-support", "--max-fold-angle", "--division-angle", "--max-division-rounds", "--min-occupancy",
     "--unknown-label", "--point-fraction", "--boundaries", "--seed", "--threads", "--no-point-cloud",
-    "--no-segmentation-placement", "--no-direct-search", "--no-initial-division", "--no-edge-points", "--preset",
+    "--no-segmentation-placement", "--no-direct-search", "--no-initial-division", "--no-edge-points",
+    "--no-surface-distances", "--preset",
     "--label-property", "--instance-property", "--classes", "--quiet", "--no-metrics",
 ]
 PAPER_DEFAULTS = {"--alpha": "2", "--beta": "1", "--gamma": "0.01", "--delta": "0.01", "--lambda1": "10",

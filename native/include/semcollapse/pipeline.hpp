@@ -13,6 +13,8 @@ namespace semcollapse {
 struct RunStats {
   std::size_t input_faces = 0;
   std::size_t unsupported_labels = 0;  ///< points whose label their neighbours outvote (params.label_support)
+  double cloud_offset = 0;             ///< median distance of the points to the input surface (0: not measured)
+  bool surface_distances = false;      ///< C_g measured from the points' feet on the surface (params.surface_distances)
   std::size_t faces_after_division = 0;
   std::size_t faces_divided = 0;       ///< faces the division split (section 6)
   std::size_t mixed_faces_left = 0;    ///< faces still holding several labels after the division
