@@ -96,6 +96,7 @@ class LabeledFaces {
   /// the points keep their own positions for their faces and labels.
   void set_feet(std::vector<Vec3> feet) { feet_ = std::move(feet); }
   const std::vector<Vec3>& feet() const { return feet_; }
+  bool measures_feet() const { return !feet_.empty(); }
 
   /// Lists point i in face point_face[i].
   void assign(const std::vector<int>& point_face);

@@ -38,10 +38,21 @@ Placed Placement::place(const Star& star, const Legality& legality, const Collap
       const double c = cost.cost(x, ls, star, cs);
       if (c < placed.cost) placed.cost = c, placed.position = x;
     }
+  // Not in the paper (Params::geometric_candidate): the label planes and the contour
+  // pull hold the vertex on a label boundary even where the geometry's own placement
+  // would mislabel no more points; on a city the terrain beside each boundary then
+  // goes to fans of long triangles. Eq. 13 decides between the two.
+  if (s.segmented && !fixed && params_.geometric_candidate && labeled_->measures_feet()) {
+    const Vec3 x = geometric_objectives(star).solve();
+    if (legality.placement_ok(x, star)) {
+      const double c = cost.cost(x, ls, star, cs);
+      if (c < placed.cost) placed.cost = c, placed.position = x;
+    }
+  }
   return placed;
 }
 
-LeastSquares Placement::objectives(const Star& star, PlacementScratch& s) const {
+LeastSquares Placement::geometric_objectives(const Star& star) const {
   const EdgeStar& g = star.geometry;
   LeastSquares ls(0.5 * (g.v0 + g.v1));
   add_volume_preservation(ls, g, params_.lambda1);
@@ -49,11 +60,16 @@ LeastSquares Placement::objectives(const Star& star, PlacementScratch& s) const 
   add_boundary_preservation(ls, g, params_.lambda3);
   add_boundary_optimisation(ls, g, params_.lambda4);
   add_triangle_shape(ls, g, params_.lambda5);
-  if (segmentation_) add_segmentation_objectives(star, ls, s);
   return ls;
 }
 
-void Placement::add_segmentation_objectives(const Star& star, LeastSquares& ls, PlacementScratch& s) const {
+LeastSquares Placement::objectives(const Star& star, PlacementScratch& s) const {
+  LeastSquares ls = geometric_objectives(star);
+  s.segmented = segmentation_ && add_segmentation_objectives(star, ls, s);
+  return ls;
+}
+
+bool Placement::add_segmentation_objectives(const Star& star, LeastSquares& ls, PlacementScratch& s) const {
   // Contour points: the link vertices joined to v0 or v1 by a contour edge;
   // pulling v towards them straightens the contour through it.
   const auto v0 = mesh_.from_vertex_handle(star.halfedge), v1 = mesh_.to_vertex_handle(star.halfedge);
@@ -70,9 +86,11 @@ void Placement::add_segmentation_objectives(const Star& star, LeastSquares& ls, 
     const int l = labeled_->label(f);
     if (l != kUnknown && !labeled_->points(f).empty() && !contains(s.labels, l)) s.labels.push_back(l);
   }
-  if (s.labels.size() < 2 || params_.lambda6 == 0) return;
+  const bool contour_rows = !s.contour.empty() && params_.lambda7 > 0;
+  if (s.labels.size() < 2 || params_.lambda6 == 0) return contour_rows;
   if (!fit_label_planes(star, s) && params_.direct_search) search_placement(star, s);
   add_label_planes(ls, s.planes, params_.lambda6);
+  return contour_rows || !s.planes.empty();
 }
 
 bool Placement::fit_label_planes(const Star& star, PlacementScratch& s) const {

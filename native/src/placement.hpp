@@ -24,6 +24,7 @@ struct PlacementScratch {
   std::vector<Vec3> svm_points;
   std::vector<char> svm_side;
   DirectSearchProblem search;
+  bool segmented = false;  ///< the last objectives() added label planes or contour points
 };
 
 /// The chosen placement and its cost (eq. 13); legal false when none is legal.
@@ -41,7 +42,8 @@ class Placement {
 
   /// The legal placement of least cost: the objectives' solution, or where it
   /// mislabels points (not in the paper) the cheaper of the endpoints and the
-  /// midpoint; a locked v1 stays where it is.
+  /// midpoint, and (Params::geometric_candidate) the solution of objectives 1-5
+  /// alone; a locked v1 stays where it is.
   Placed place(const Star& star, const Legality& legality, const CollapseCost& cost, PlacementScratch& scratch,
                CostScratch& cost_scratch) const;
 
@@ -49,8 +51,11 @@ class Placement {
   std::size_t direct_searches() const { return direct_searches_.load(); }
 
  private:
+  /// Objectives 1-5, those of geometry alone.
+  LeastSquares geometric_objectives(const Star& star) const;
   LeastSquares objectives(const Star& star, PlacementScratch& s) const;
-  void add_segmentation_objectives(const Star& star, LeastSquares& ls, PlacementScratch& s) const;
+  /// Objectives 6-7; false when they add no row.
+  bool add_segmentation_objectives(const Star& star, LeastSquares& ls, PlacementScratch& s) const;
   bool fit_label_planes(const Star& star, PlacementScratch& s) const;
   void search_placement(const Star& star, PlacementScratch& s) const;
 

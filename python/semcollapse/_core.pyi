@@ -27,6 +27,7 @@ class Params:
     gamma: float
     delta: float
     surface_distances: bool
+    geometric_candidate: bool
     svm_c: float
     svm_max_error: float
     edge_point_neighbours: int

@@ -10,7 +10,7 @@ SIMPLIFY_OPTIONS = [
     "--label-support", "--max-fold-angle", "--division-angle", "--max-division-rounds", "--min-occupancy",
     "--unknown-label", "--point-fraction", "--boundaries", "--seed", "--threads", "--no-point-cloud",
     "--no-segmentation-placement", "--no-direct-search", "--no-initial-division", "--no-edge-points",
-    "--no-surface-distances", "--preset",
+    "--no-surface-distances", "--no-geometric-candidate", "--preset",
     "--label-property", "--instance-property", "--classes", "--quiet", "--no-metrics",
 ]
 PAPER_DEFAULTS = {"--alpha": "2", "--beta": "1", "--gamma": "0.01", "--delta": "0.01", "--lambda1": "10",
