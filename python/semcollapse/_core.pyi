@@ -27,6 +27,8 @@ class Params:
     beta: float
     gamma: float
     delta: float
+    surface_distances: bool
+    geometric_candidate: bool
     svm_c: float
     svm_max_error: float
     edge_point_neighbours: int

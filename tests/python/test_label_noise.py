@@ -67,7 +67,7 @@ def test_scattered_wrong_labels_shape_no_faces(city):
     led_literal, tiny_literal = noise_led_faces(literal, city)
     led, tiny = noise_led_faces(supported, city)
     # Taken literally, the flips get faces of their own, many of them tiny; supported, hardly any
-    # (7 of 64 on the uniform city: a face whose majority is near a tie can still tip).
+    # (a face whose majority is near a tie can still tip: a handful of 60 with the defaults).
     assert led_literal > 40 and tiny_literal > 5
     assert led <= 0.15 * led_literal and tiny <= max(1, 0.2 * tiny_literal)
 
