@@ -84,7 +84,15 @@ DensityModel DensityFit::model(Occupancy occupancy) const {
   // A factor is a density relative to the bands': shrunk towards 1 on "area" measured in expected points.
   for (std::size_t c = 0; c < expected.size(); ++c)
     model.cell_factor_[c] = std::max(DensityModel::kMinFactor, shrunk(held[c], expected[c], 1.0));
-  return model;
+
+  const auto uniform = [](double ratio) { return ratio <= DensityModel::kUniform && ratio * DensityModel::kUniform >= 1; };
+  bool all_uniform = true;
+  for (int b = 0; b < DensityModel::kBands; ++b)
+    if (band_area[b] * model.mean_ >= DensityModel::kGatePoints)
+      all_uniform = all_uniform && uniform(model.band_density_[b] / model.mean_);
+  for (std::size_t c = 0; c < expected.size(); ++c)
+    if (expected[c] >= DensityModel::kGatePoints) all_uniform = all_uniform && uniform(model.cell_factor_[c]);
+  return all_uniform ? DensityModel(model.mean_) : model;
 }
 
 }  // namespace semcollapse

@@ -21,7 +21,9 @@
 // so that a band or a column with little area keeps the mesh's density. The wall
 // band then expects about the few points walls get, a sparser strip what it
 // holds, and a hole in a roof's points stays far below the density of roofs. On a
-// uniform sample every band and column has about the mesh's density.
+// uniform sample every band and column has about the mesh's density: where all
+// of them (those expected to hold kGatePoints points or more) are within a factor
+// kUniform of it, Auto keeps the paper's model and rule.
 #pragma once
 
 #include <array>
@@ -39,6 +41,8 @@ class DensityModel {
   static constexpr double kCellPoints = 4000;  ///< points a column holds at the mesh's density
   static constexpr double kMinFactor = 0.25;  ///< lowest density of a column, relative to its bands'
   static constexpr double kPriorPoints = 10;
+  static constexpr double kUniform = 1.5;      ///< density ratio within which a cloud is uniform
+  static constexpr double kGatePoints = 200;   ///< points a band or column must expect to count there
 
   DensityModel() = default;
   /// One density (points per unit area) everywhere: the paper's model.
@@ -48,6 +52,8 @@ class DensityModel {
   double expected(const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// Points per unit area of the whole mesh fitted on (the paper's density), whatever the model.
   double mean() const { return mean_; }
+  /// False: the paper's model, one density everywhere.
+  bool fitted() const { return fitted_; }
   /// The orientation band of a face of this (not necessarily unit) normal.
   static int band(const Vec3& normal);
 

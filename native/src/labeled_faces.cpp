@@ -28,7 +28,7 @@ int LabelRule::label(const int* labels, std::size_t count, const Vec3& a, const 
 }
 
 bool LabelRule::significant_shortfall(std::size_t count, double expected) const {
-  if (occupancy_ == Occupancy::Paper) return expected >= 1;
+  if (!density_.fitted()) return expected >= 1;
   // P(X <= count) for X ~ Poisson(expected), its terms in logarithms (a large face
   // expects thousands of points). count < expected here, so the terms grow with i
   // and (count + 1) x the last bounds the sum: most calls stop at that bound.
@@ -93,7 +93,7 @@ void LabeledFaces::label_all(const TriMesh& mesh, const Params& params) {
     corners(f, c);
     fit.add(c[0], c[1], c[2], points(f).size());
   }
-  rule_ = LabelRule(params.occupancy, fit.model(params.occupancy), params.min_occupancy);
+  rule_ = LabelRule(fit.model(params.occupancy), params.min_occupancy);
   sq_distance_.assign(points_.size(), 0);
   label_.assign(mesh.n_faces(), kNoLabel);
   mislabeled_.assign(mesh.n_faces(), 0);

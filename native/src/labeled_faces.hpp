@@ -27,21 +27,20 @@ int majority_label(const int* labels, std::size_t count);
 class LabelRule {
  public:
   /// A face falls short of its expected count by chance with less than this
-  /// probability (Poisson) before Occupancy::Auto calls it unknown.
+  /// probability (Poisson) before a fitted density model calls it unknown.
   static constexpr double kChance = 0.01;
 
   LabelRule() = default;
-  LabelRule(Occupancy occupancy, const DensityModel& density, double min_occupancy)
-      : occupancy_(occupancy), density_(density), min_occupancy_(min_occupancy) {}
+  LabelRule(const DensityModel& density, double min_occupancy) : density_(density), min_occupancy_(min_occupancy) {}
   /// The paper's rule with one density (points per unit area) everywhere.
-  LabelRule(double density, double min_occupancy) : LabelRule(Occupancy::Paper, DensityModel(density), min_occupancy) {}
+  LabelRule(double density, double min_occupancy) : LabelRule(DensityModel(density), min_occupancy) {}
 
   /// The label of the face with corners a, b, c holding `count` points of these
   /// labels: their majority when it holds at least one and at least
   /// min_occupancy x its expected count. A face short of that is kUnknown when
-  /// the shortfall means something: with Occupancy::Paper when it expects at
-  /// least one point, with Auto when so few points would come by chance with
-  /// probability < kChance. Else it takes its points' majority, or kNoLabel
+  /// the shortfall means something: with the paper's one density when it expects
+  /// at least one point, with a fitted model when so few points would come by
+  /// chance with probability < kChance. Else it takes its points' majority, or kNoLabel
   /// (its neighbours decide) when it holds none.
   int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// Points of a face of label `label` that do not carry it.
@@ -51,7 +50,6 @@ class LabelRule {
  private:
   bool significant_shortfall(std::size_t count, double expected) const;
 
-  Occupancy occupancy_ = Occupancy::Paper;
   DensityModel density_;
   double min_occupancy_ = 0;  ///< share of the expected count below which a face may be unknown
 };

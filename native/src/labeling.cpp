@@ -37,7 +37,7 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   const auto corner = [&](int f, int k) -> const Vec3& { return mesh.vertices[mesh.faces[f][k]]; };
   DensityFit fit;
   for (int f = 0; f < n; ++f) fit.add(corner(f, 0), corner(f, 1), corner(f, 2), values[f].size());
-  const LabelRule rule(options.occupancy, fit.model(options.occupancy), options.min_occupancy);
+  const LabelRule rule(fit.model(options.occupancy), options.min_occupancy);
   std::vector<int> label(n);
   for (int f = 0; f < n; ++f)
     label[f] = rule.label(values[f].data(), values[f].size(), corner(f, 0), corner(f, 1), corner(f, 2));

@@ -101,6 +101,7 @@ TEST(Density, AirborneWallsAreNotUnknownWithAutoButAreWithThePaper) {
   const std::vector<int> count = sample(q, 1, airborne(8));
   int walls = 0, paper_unknown = 0;
   const std::vector<int> paper = labels(q, count, Occupancy::Paper), automatic = labels(q, count, Occupancy::Auto);
+  EXPECT_TRUE(fit(q, count, Occupancy::Auto).fitted());
   for (int f = 0; f < static_cast<int>(count.size()); ++f) {
     if (!is_wall(q, f)) continue;
     ++walls;
@@ -188,6 +189,7 @@ TEST(Density, OnAUniformSampleAutoIsThePapersDensity) {
   const DensityModel paper = fit(q, count, Occupancy::Paper), automatic = fit(q, count, Occupancy::Auto);
   EXPECT_NEAR(paper.mean(), 32, 0.5);
   EXPECT_EQ(automatic.mean(), paper.mean());
+  EXPECT_FALSE(automatic.fitted());  // every band and column within kUniform: the paper's model
   for (std::size_t f = 0; f < count.size(); ++f) {
     const double a = automatic.expected(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2));
     const double p = paper.expected(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2));

@@ -134,7 +134,7 @@ TEST(Labeling, TinyFaceWithoutLabeledNeighbourIsUnknown) {
   EXPECT_EQ(label(mesh, votes), (std::vector<int>{1, 1, -1, -1, -1, -1, -1}));
 }
 
-TEST(Labeling, AutoCallsAnEmptyFaceUnknownOnlyWhereThatIsNoChance) {
+TEST(Labeling, AutoKeepsThePapersRuleOnAUniformCloud) {
   // Ten unit quads, one point of value 3 per unit area but none on face 9.
   const Mesh sparse = strip({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
   Votes votes;
@@ -147,11 +147,11 @@ TEST(Labeling, AutoCallsAnEmptyFaceUnknownOnlyWhereThatIsNoChance) {
     if (f != 9) dense.add(f, 3, 8);
   for (Occupancy occupancy : {Occupancy::Paper, Occupancy::Auto})
     EXPECT_EQ(label(sparse, dense, occupancy)[9], -1) << enum_name(occupancy);
-  Votes few;  // two points expected, none on face 9: as likely by chance as not
+  Votes few;  // two points expected, none on face 9: a uniform cloud, so the paper's rule in both
   for (int f = 0; f < 20; ++f)
     if (f != 9) few.add(f, 3, 2);
-  EXPECT_EQ(label(sparse, few, Occupancy::Paper)[9], -1);
-  EXPECT_EQ(label(sparse, few, Occupancy::Auto)[9], 3);
+  for (Occupancy occupancy : {Occupancy::Paper, Occupancy::Auto})
+    EXPECT_EQ(label(sparse, few, occupancy)[9], -1) << enum_name(occupancy);
 }
 
 TEST(Labeling, FaceConfidenceIsTheShareOfPointsCarryingTheFacesLabel) {
