@@ -204,8 +204,8 @@ VertexHandle CollapseLoop::apply(const Candidate& c) {
   Scratch& s = scratch_[0];
   if (labeled_) {  // where the star's points go, computed on the star before it changes
     gather_star(m_, labeled_, c.halfedge, s.star);
-    s.cost.after.evaluate(c.position, s.star.new_faces, s.star.points, labeled_->cloud(), labeled_->values(),
-                          labeled_->rule());
+    gather_points(*labeled_, s.star.points, s.cost.points);
+    s.cost.after.evaluate(c.position, s.star.new_faces, s.cost.points, labeled_->rule());
   }
   const VertexHandle kept = m_.to_vertex_handle(c.halfedge);
   m_.collapse(c.halfedge);

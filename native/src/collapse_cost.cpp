@@ -8,18 +8,19 @@
 namespace semcollapse {
 
 void CollapseCost::start(const Star& star, CostScratch& s) const {
-  if (labeled_) s.before = current(star);
+  if (!labeled_) return;
+  // Only now, for a legal placement: read once, the points are scanned in order by each placement tried.
+  gather_points(*labeled_, star.points, s.points);
+  s.before = current(star, s.points);
 }
 
-double CollapseCost::vertex_off_surface(const Vec3& x, const Star& star) const {
+double CollapseCost::vertex_off_surface(const Vec3& x, const Star& star, double nearest_point_sq) const {
   double to_faces = INFINITY;  // the star's faces: the surface the vertex replaces
   for (const auto& f : star.geometry.faces)
     to_faces = std::min(to_faces, point_triangle_sq_distance(x, f[0], f[1], f[2]));
   if (star.points.empty()) return to_faces;
-  double to_points = INFINITY;
-  for (int p : star.points) to_points = std::min(to_points, (labeled_->cloud()[p] - x).squaredNorm());
   // Points lie about 1 / sqrt(density) apart: only farther is off the data.
-  const double beyond = std::max(0.0, std::sqrt(to_points) - 1 / std::sqrt(labeled_->rule().density));
+  const double beyond = std::max(0.0, std::sqrt(nearest_point_sq) - 1 / std::sqrt(labeled_->rule().density));
   return to_faces + beyond * beyond;
 }
 
@@ -27,21 +28,20 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   double cost = params_.delta * ls.residual(x);
   if (!labeled_) return cost;
   const StarState& before = s.before;
-  const StarState after =
-      s.after.evaluate(x, star.new_faces, star.points, labeled_->cloud(), labeled_->values(), labeled_->rule());
+  const StarState after = s.after.evaluate(x, star.new_faces, s.points, labeled_->rule());
   s.mislabel_change = after.mislabeled - before.mislabeled;
   // C_g of the paper measures points to faces only: a vertex pushed off the
   // surface where no point lies (beyond a thin ear's rim) costs nothing and
   // stays in the result as a spike. The vertex's own distances add the other
   // direction (see vertex_off_surface).
-  const double off = vertex_off_surface(x, star);
+  const double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
   return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off) +
                  params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour));
 }
 
-StarState CollapseCost::current(const Star& star) const {
+StarState CollapseCost::current(const Star& star, const StarPoints& points) const {
   StarState state;
-  for (int p : star.points) state.sq_distance += labeled_->sq_distance(p);
+  state.sq_distance = points.sq_distance;
   for (OpenMesh::FaceHandle f : star.faces) {
     state.mislabeled += labeled_->mislabeled(f);
     for (auto he : mesh_.fh_range(f)) {

@@ -12,6 +12,7 @@ namespace semcollapse {
 
 /// Per-thread working memory of the cost of one star.
 struct CostScratch {
+  StarPoints points;        ///< the star's points, read once per star by start()
   StarCosts after;          ///< evaluates the star after the collapse
   StarState before;         ///< of the star as it is
   int mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
@@ -23,17 +24,18 @@ class CollapseCost {
   CollapseCost(const TriMesh& mesh, const LabeledFaces* labeled, const Params& params)
       : mesh_(mesh), labeled_(labeled), params_(params) {}
 
-  /// Takes the star's current C_g, C_s and C_c: call once per star, before cost().
+  /// Gathers the star's points and takes its current C_g, C_s and C_c: call once per star, before cost().
   void start(const Star& star, CostScratch& scratch) const;
   /// Eq. 13 for the new vertex at x; `ls` is the placement's system (C_p its residual).
   double cost(const Vec3& x, const LeastSquares& ls, const Star& star, CostScratch& scratch) const;
 
  private:
-  StarState current(const Star& star) const;
+  /// The star as it is; `points` its gathered points.
+  StarState current(const Star& star, const StarPoints& points) const;
   /// How far a new vertex at x leaves the data: its squared distance to the
   /// star's current faces plus, squared, its distance to the star's nearest
-  /// point beyond the cloud's mean spacing.
-  double vertex_off_surface(const Vec3& x, const Star& star) const;
+  /// point (at squared distance nearest_point_sq) beyond the cloud's mean spacing.
+  double vertex_off_surface(const Vec3& x, const Star& star, double nearest_point_sq) const;
 
   const TriMesh& mesh_;
   const LabeledFaces* labeled_;

@@ -1,69 +1,99 @@
 #include "point_costs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "geometry.hpp"
 
 namespace semcollapse {
 
-StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                              const std::vector<Vec3>& points, const std::vector<int>& labels,
+StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, const StarPoints& points,
                               const LabelRule& rule) {
   StarState state;
-  state.sq_distance = assign_points(v, faces, point_ids, points);
-  state.mislabeled = label_faces(v, faces, point_ids, labels, rule);
+  state.sq_distance = assign_points(v, faces, points.positions);
+  state.mislabeled = label_faces(v, faces, points.values, rule);
   fill_empty_faces(v, faces);
   state.contour = contour(v, faces);
   return state;
 }
 
-double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                                const std::vector<Vec3>& points) {
-  const std::size_t n = point_ids.size();
+void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
+  const std::size_t m = faces.size();
+  bounds_.resize(m);
+  lower_.resize(m);
+  reach_ = 0;
+  for (std::size_t f = 0; f < m; ++f) {
+    const Vec3 b = faces[f].b - v, c = faces[f].c - v;  // relative to v, as the points will be
+    reach_ = std::max({reach_, b.norm(), c.norm()});
+    FaceBound& bound = bounds_[f];
+    const Vec3 normal = b.cross(c);
+    const double length = normal.norm();
+    if (!(length > 0) || !std::isfinite(length)) {  // degenerate: no bound, always measured
+      bound = FaceBound{};
+      continue;
+    }
+    const Vec3 n = normal / length;
+    // Outward in-plane normals of the sides v->b, b->c, c->v; the side b->c measured from b.
+    const Vec3 vb = b.cross(n) / b.norm(), bc = (c - b).cross(n) / (c - b).norm(), cv = (-c).cross(n) / c.norm();
+    bound = {n, vb, bc, cv, bc.dot(b)};
+  }
+}
+
+double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points) {
+  const std::size_t n = points.size(), m = faces.size();
   assignment_.resize(n);
   sq_.resize(n);
-  // Bounding spheres of the faces skip most exact point-triangle distances.
-  bounds_.resize(faces.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const Vec3 centre = (v + faces[f].b + faces[f].c) / 3;
-    const double r2 = std::max({(v - centre).squaredNorm(), (faces[f].b - centre).squaredNorm(),
-                                (faces[f].c - centre).squaredNorm()});
-    bounds_[f] = {centre, std::sqrt(r2)};
-  }
-  gaps_.resize(faces.size());
-  double sum = 0;
+  bound_faces(v, faces);
+  double sum = 0, nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& p = points[point_ids[i]];
+    const Vec3& p = points[i];
+    const Vec3 pv = p - v;
+    nearest = std::min(nearest, pv.squaredNorm());
+    // A lower bound of each face's squared distance: the height over its plane and, in
+    // the plane, the distance outside its farthest side. Exact where p projects inside.
     std::size_t first = 0;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      gaps_[f] = (p - bounds_[f].centre).norm() - bounds_[f].radius;  // distance lower bound (if > 0)
-      if (gaps_[f] < gaps_[first]) first = f;
+    for (std::size_t f = 0; f < m; ++f) {
+      const FaceBound& b = bounds_[f];
+      const double h = b.normal.dot(pv);
+      const double out = std::max({0.0, b.side_vb.dot(pv), b.side_bc.dot(pv) - b.bc_offset, b.side_cv.dot(pv)});
+      lower_[f] = h * h + out * out;
+      if (lower_[f] < lower_[first]) first = f;
     }
+    // The face of the least bound is measured first; a face whose bound exceeds the best
+    // distance so far (with a margin far above the bound's rounding) cannot be nearer, and
+    // any face as near is measured: the result is the nearest face, ties to the smallest
+    // index, whatever the order of the tries.
+    const double slack = 1e-12 * (reach_ + std::sqrt(pv.squaredNorm()));
     double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
+    double limit = std::sqrt(best) * (1 + 1e-9) + slack;
     std::size_t best_face = first;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      if (f == first || (gaps_[f] > 0 && gaps_[f] * gaps_[f] >= best)) continue;
+    for (std::size_t f = 0; f < m; ++f) {
+      if (f == first || lower_[f] > limit * limit) continue;
       const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
-      if (d < best || (d == best && f < best_face)) best = d, best_face = f;
+      if (d < best || (d == best && f < best_face)) {
+        best = d, best_face = f;
+        limit = std::sqrt(best) * (1 + 1e-9) + slack;
+      }
     }
     assignment_[i] = static_cast<int>(best_face);
     sq_[i] = best;
     sum += best;
   }
+  nearest_point_sq_ = nearest;
   return sum;
 }
 
-int StarCosts::label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                           const std::vector<int>& labels, const LabelRule& rule) {
+int StarCosts::label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& values,
+                           const LabelRule& rule) {
   // The labels grouped by face (a counting sort) so that each face reads its own slice.
-  const std::size_t n = point_ids.size();
+  const std::size_t n = values.size();
   offsets_.assign(faces.size() + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++offsets_[assignment_[i] + 1];
   for (std::size_t f = 0; f < faces.size(); ++f) offsets_[f + 1] += offsets_[f];
   scratch_labels_.resize(n);
   cursor_.assign(offsets_.begin(), offsets_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) scratch_labels_[cursor_[assignment_[i]]++] = labels[point_ids[i]];
+  for (std::size_t i = 0; i < n; ++i) scratch_labels_[cursor_[assignment_[i]]++] = values[i];
   face_labels_.assign(faces.size(), kNoLabel);
   int mislabeled = 0;
   for (std::size_t f = 0; f < faces.size(); ++f) {

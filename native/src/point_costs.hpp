@@ -16,6 +16,13 @@ struct NewFace {
   int outside_label = kNoLabel;  ///< label of the face across (b, c), kNoLabel on the border
 };
 
+/// The points of a star, gathered contiguously: every placement tried reads them in order.
+struct StarPoints {
+  std::vector<Vec3> positions;
+  std::vector<int> values;  ///< what the labels follow (LabeledFaces::values)
+  double sq_distance = 0;   ///< the sum of their squared distances to the faces they are in now
+};
+
 struct StarState {
   double sq_distance = 0;  ///< C_g: sum of squared point-to-face distances (eq. 10)
   int mislabeled = 0;      ///< C_s: points not of their face's majority label (eq. 11)
@@ -29,23 +36,27 @@ class StarCosts {
   /// the collapse. `assignment()` and `face_labels()` then hold the result; an
   /// empty new face too small to expect a point takes the label sharing most edge
   /// length with it among its outside face and the new faces beside it.
-  StarState evaluate(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                     const std::vector<Vec3>& points, const std::vector<int>& labels, const LabelRule& rule);
+  StarState evaluate(const Vec3& v, const std::vector<NewFace>& faces, const StarPoints& points,
+                     const LabelRule& rule);
   const std::vector<int>& assignment() const { return assignment_; }    ///< new face of each point
   const std::vector<double>& sq_distances() const { return sq_; }       ///< to that face
   const std::vector<int>& face_labels() const { return face_labels_; }  ///< majority of each new face
+  /// Squared distance from v to the nearest point (infinite without points).
+  double nearest_point_sq() const { return nearest_point_sq_; }
 
  private:
-  struct Sphere {
-    Vec3 centre;
-    double radius;
+  /// What bounds a new face's distance from below, relative to v (zero: no bound).
+  struct FaceBound {
+    Vec3 normal = Vec3::Zero();
+    Vec3 side_vb = Vec3::Zero(), side_bc = Vec3::Zero(), side_cv = Vec3::Zero();  ///< outward, in the plane
+    double bc_offset = 0;  ///< side_bc . (b - v)
   };
-  /// Each point to its nearest new face (assignment_, sq_); returns C_g.
-  double assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                       const std::vector<Vec3>& points);
+  void bound_faces(const Vec3& v, const std::vector<NewFace>& faces);
+  /// Each point to its nearest new face (assignment_, sq_), nearest_point_sq_; returns C_g.
+  double assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points);
   /// Each new face's label by the rule (face_labels_); returns C_s.
-  int label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& point_ids,
-                  const std::vector<int>& labels, const LabelRule& rule);
+  int label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& values,
+                  const LabelRule& rule);
   void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces);
   /// C_c of the new faces.
   double contour(const Vec3& v, const std::vector<NewFace>& faces) const;
@@ -53,8 +64,10 @@ class StarCosts {
   std::vector<int> assignment_, face_labels_, scratch_labels_;
   std::vector<std::size_t> offsets_, cursor_;
   EmptyFaceFill fill_;
-  std::vector<double> sq_, gaps_;
-  std::vector<Sphere> bounds_;
+  std::vector<double> sq_, lower_;
+  std::vector<FaceBound> bounds_;
+  double reach_ = 0;  ///< farthest corner from v
+  double nearest_point_sq_ = 0;
 };
 
 }  // namespace semcollapse

@@ -88,6 +88,20 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
       for (int p : labeled->points(f)) s.points.push_back(p);
 }
 
+void gather_points(const LabeledFaces& labeled, const std::vector<int>& ids, StarPoints& points) {
+  const std::vector<Vec3>& cloud = labeled.cloud();
+  const std::vector<int>& values = labeled.values();
+  points.positions.resize(ids.size());
+  points.values.resize(ids.size());
+  double sq = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    points.positions[i] = cloud[ids[i]];
+    points.values[i] = values[ids[i]];
+    sq += labeled.sq_distance(ids[i]);
+  }
+  points.sq_distance = sq;
+}
+
 bool on_contour(const TriMesh& m, const LabeledFaces& labeled, HalfedgeHandle he) {
   const FaceHandle f = m.face_handle(he), g = m.opposite_face_handle(he);
   if (!f.is_valid() || !g.is_valid()) return false;

@@ -14,9 +14,7 @@ namespace {
 struct Fan {
   Vec3 v = Vec3::Zero();
   std::vector<NewFace> faces;
-  std::vector<Vec3> points;
-  std::vector<int> labels;
-  std::vector<int> ids;
+  StarPoints points;
 
   explicit Fan(const int (&outside)[4]) {
     const Vec3 link[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
@@ -31,14 +29,13 @@ struct Fan {
     }
   }
   void add(double x, double y, int label) {
-    ids.push_back(static_cast<int>(points.size()));
-    points.push_back({x, y, 0.01});
-    labels.push_back(label);
+    points.positions.push_back({x, y, 0.01});
+    points.values.push_back(label);
   }
   StarState evaluate(StarCosts& costs) const {
     // One point per unit area: each face (area 0.5) expects half a point, so an
     // empty one is too small to be unknown and takes its neighbours' label.
-    return costs.evaluate(v, faces, ids, points, labels, LabelRule{1.0, 0.1});
+    return costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
   }
 };
 
@@ -108,7 +105,7 @@ TEST(Costs, UnknownFaceMislabelsAllItsPoints) {
   fan.add(0.3, 0.3, 1);
   StarCosts costs;
   // 1000 points per unit area expected: one point in a face of area 0.5 is far below a tenth.
-  const StarState s = costs.evaluate(fan.v, fan.faces, fan.ids, fan.points, fan.labels, LabelRule{1000.0, 0.1});
+  const StarState s = costs.evaluate(fan.v, fan.faces, fan.points, LabelRule{1000.0, 0.1});
   EXPECT_EQ(costs.face_labels()[0], kUnknown);
   EXPECT_EQ(s.mislabeled, 1);
 }
