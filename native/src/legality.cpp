@@ -1,12 +1,12 @@
 #include "legality.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry.hpp"
 
 namespace semcollapse {
 
-using OpenMesh::FaceHandle;
 using OpenMesh::HalfedgeHandle;
 using OpenMesh::VertexHandle;
 
@@ -25,11 +25,20 @@ bool collapse_ok(const TriMesh& m, HalfedgeHandle h) {
   if (!apex(h, vl) || !apex(o, vr) || vl == vr) return false;
   // An interior edge between two border vertices would pinch the surface.
   if (m.is_boundary(v0) && m.is_boundary(v1) && !m.is_boundary(h) && !m.is_boundary(o)) return false;
-  // Link condition: v0 and v1 share no neighbour but the apexes.
+  // Link condition: v0 and v1 share no neighbour but the apexes. v1's neighbours are
+  // read once (into a small buffer while they fit), not once for each of v0's.
+  VertexHandle around_v1[32];
+  int count = 0;
+  for (auto b : m.vv_range(v1)) {
+    if (count == 32) break;
+    around_v1[count++] = b;
+  }
   for (auto a : m.vv_range(v0)) {
     if (a == vl || a == vr || a == v1) continue;
-    for (auto b : m.vv_range(v1))
-      if (a == b) return false;
+    if (std::find(around_v1, around_v1 + count, a) != around_v1 + count) return false;
+    if (count == 32)  // more neighbours than the buffer holds: the rest directly
+      for (auto b : m.vv_range(v1))
+        if (a == b) return false;
   }
   return true;
 }
@@ -64,14 +73,8 @@ bool Legality::placement_ok(const Vec3& v, const Star& s) const {
     for (std::size_t j = 0; j < n; ++j)  // faces sharing the spoke (v, c_i)
       if (j != i && s.new_faces[j].b_id == s.new_faces[i].c_id && normals[i].dot(normals[j]) < cos_max_fold_)
         return false;
-    const FaceHandle outside = s.outside[i];
-    if (outside.is_valid()) {
-      Vec3 c[3];
-      int k = 0;
-      for (auto w : mesh_.fv_range(outside)) c[k++] = to_eigen(mesh_.point(w));
-      const Vec3 no = area_normal(c[0], c[1], c[2]);
-      if (no.squaredNorm() > 0 && normals[i].dot(no.normalized()) < cos_max_fold_) return false;
-    }
+    const Vec3& outside = s.outside_normals[i];
+    if (outside != Vec3::Zero() && normals[i].dot(outside) < cos_max_fold_) return false;
   }
   return true;
 }

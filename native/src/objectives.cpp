@@ -25,6 +25,17 @@ void LeastSquares::add_rows(const Eigen::Matrix3d& m, const Vec3& b, double weig
   for (int r = 0; r < 3; ++r) add_row(m.row(r).transpose(), b[r], weight);
 }
 
+void LeastSquares::add_point(const Vec3& p, double weight) {
+  if (weight == 0) return;
+  const double w2 = weight * weight;
+  for (int r = 0; r < 3; ++r) {  // the row e_r: add_row's sums, in its order, less the terms that are zero
+    const double bc = p[r] - centre_[r];
+    ata_(r, r) += w2;
+    atb_[r] += w2 * bc;
+    btb_ += w2 * bc * bc;
+  }
+}
+
 Vec3 LeastSquares::solve() const {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(ata_);
   const Vec3& values = eig.eigenvalues();  // ascending
@@ -97,7 +108,7 @@ void add_triangle_shape(LeastSquares& ls, const EdgeStar& star, double lambda5) 
   const Vec3 mid = 0.5 * (star.v0 + star.v1);
   double size2 = 0;
   for (const Vec3& k : star.link) size2 += (k - mid).squaredNorm() / star.link.size();
-  for (const Vec3& k : star.link) ls.add_rows(Eigen::Matrix3d::Identity(), k, lambda5 * size2);
+  for (const Vec3& k : star.link) ls.add_point(k, lambda5 * size2);
 }
 
 void add_label_planes(LeastSquares& ls, const std::vector<Plane>& planes, double lambda6) {
@@ -120,7 +131,7 @@ void add_contour_points(LeastSquares& ls, const EdgeStar& star, const std::vecto
   if (contour.empty()) return;
   const Vec3 n = star_normal(star);
   if (n.isZero()) {  // a star folded onto itself has no tangent plane: the paper's rows
-    for (const Vec3& m : contour) ls.add_rows(Eigen::Matrix3d::Identity(), m, lambda7);
+    for (const Vec3& m : contour) ls.add_point(m, lambda7);
     return;
   }
   const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);

@@ -43,6 +43,8 @@ class LeastSquares {
   void add_row(const Vec3& a, double b, double weight);
   /// Three rows at once: weight (M x - b).
   void add_rows(const Eigen::Matrix3d& m, const Vec3& b, double weight);
+  /// The three rows weight (x - p): add_rows with the identity, without its zero products.
+  void add_point(const Vec3& p, double weight);
 
   /// Minimiser of the system; minimal distance to the centre where it is
   /// under-determined (pseudo-inverse on the eigen-decomposition).

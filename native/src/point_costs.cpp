@@ -20,24 +20,34 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
 
 void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
   const std::size_t m = faces.size();
-  bounds_.resize(m);
+  planes_.assign(kBoundRows * m, 0.0);  // a degenerate face keeps zeros: no bound, always measured
   lower_.resize(m);
   reach_ = 0;
   for (std::size_t f = 0; f < m; ++f) {
     const Vec3 b = faces[f].b - v, c = faces[f].c - v;  // relative to v, as the points will be
     reach_ = std::max({reach_, b.norm(), c.norm()});
-    FaceBound& bound = bounds_[f];
     const Vec3 normal = b.cross(c);
     const double length = normal.norm();
-    if (!(length > 0) || !std::isfinite(length)) {  // degenerate: no bound, always measured
-      bound = FaceBound{};
-      continue;
-    }
+    if (!(length > 0) || !std::isfinite(length)) continue;
     const Vec3 n = normal / length;
     // Outward in-plane normals of the sides v->b, b->c, c->v; the side b->c measured from b.
-    const Vec3 vb = b.cross(n) / b.norm(), bc = (c - b).cross(n) / (c - b).norm(), cv = (-c).cross(n) / c.norm();
-    bound = {n, vb, bc, cv, bc.dot(b)};
+    const Vec3 sides[3] = {b.cross(n) / b.norm(), (c - b).cross(n) / (c - b).norm(), (-c).cross(n) / c.norm()};
+    for (int k = 0; k < 3; ++k) {
+      planes_[k * m + f] = n[k];
+      for (int s = 0; s < 3; ++s) planes_[(3 + 3 * s + k) * m + f] = sides[s][k];
+    }
+    planes_[12 * m + f] = sides[1].dot(b);
   }
+}
+
+void StarCosts::lower_bounds(const Vec3& pv) {
+  // Rows of planes_, one entry per face so that Eigen runs across the faces in vector
+  // registers: the normal, the sides v->b, b->c, c->v, the offset of b->c.
+  const Eigen::Index m = static_cast<Eigen::Index>(lower_.size());
+  const auto row = [&](int k) { return Eigen::Map<const Eigen::ArrayXd>(planes_.data() + k * m, m); };
+  const auto dot = [&](int k) { return row(k) * pv.x() + row(k + 1) * pv.y() + row(k + 2) * pv.z(); };
+  const auto out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0);
+  Eigen::Map<Eigen::ArrayXd>(lower_.data(), m) = dot(0).square() + out.square();
 }
 
 double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points) {
@@ -52,14 +62,8 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     nearest = std::min(nearest, pv.squaredNorm());
     // A lower bound of each face's squared distance: the height over its plane and, in
     // the plane, the distance outside its farthest side. Exact where p projects inside.
-    std::size_t first = 0;
-    for (std::size_t f = 0; f < m; ++f) {
-      const FaceBound& b = bounds_[f];
-      const double h = b.normal.dot(pv);
-      const double out = std::max({0.0, b.side_vb.dot(pv), b.side_bc.dot(pv) - b.bc_offset, b.side_cv.dot(pv)});
-      lower_[f] = h * h + out * out;
-      if (lower_[f] < lower_[first]) first = f;
-    }
+    lower_bounds(pv);
+    const std::size_t first = std::min_element(lower_.begin(), lower_.end()) - lower_.begin();
     // The face of the least bound is measured first; a face whose bound exceeds the best
     // distance so far (with a margin far above the bound's rounding) cannot be nearer, and
     // any face as near is measured: the result is the nearest face, ties to the smallest

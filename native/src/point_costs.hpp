@@ -45,13 +45,10 @@ class StarCosts {
   double nearest_point_sq() const { return nearest_point_sq_; }
 
  private:
-  /// What bounds a new face's distance from below, relative to v (zero: no bound).
-  struct FaceBound {
-    Vec3 normal = Vec3::Zero();
-    Vec3 side_vb = Vec3::Zero(), side_bc = Vec3::Zero(), side_cv = Vec3::Zero();  ///< outward, in the plane
-    double bc_offset = 0;  ///< side_bc . (b - v)
-  };
+  /// The planes that bound each new face's distance from below (see lower_bounds), relative to v.
   void bound_faces(const Vec3& v, const std::vector<NewFace>& faces);
+  /// lower_[f]: a lower bound of the squared distance from v + pv to new face f.
+  void lower_bounds(const Vec3& pv);
   /// Each point to its nearest new face (assignment_, sq_), nearest_point_sq_; returns C_g.
   double assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points);
   /// Each new face's label by the rule (face_labels_); returns C_s.
@@ -65,7 +62,8 @@ class StarCosts {
   std::vector<std::size_t> offsets_, cursor_;
   EmptyFaceFill fill_;
   std::vector<double> sq_, lower_;
-  std::vector<FaceBound> bounds_;
+  static constexpr int kBoundRows = 13;
+  std::vector<double> planes_;  ///< kBoundRows rows of one entry per face
   double reach_ = 0;  ///< farthest corner from v
   double nearest_point_sq_ = 0;
 };
