@@ -29,7 +29,14 @@ struct Scratch {
   Star star;
   PlacementScratch placement;
   CostScratch cost;
+  /// `star` and `cost.chosen` hold the costing of this edge at this version (-1: of none).
+  int edge = -1;
+  std::uint32_t version = 0;
 };
+
+/// Points (the re-costs' edges times the points around the new vertex) from which the
+/// re-costs after a collapse run on the threads (docs/speed.md).
+constexpr std::size_t kParallelRecostPoints = 20000;
 
 struct QueueEntry {
   double cost;
@@ -58,7 +65,10 @@ class CollapseLoop {
 
  private:
   void cost_all();
-  void evaluate_and_push(const std::vector<int>& edges);
+  /// Costs `edges` (on the threads when `parallel`) and queues the legal ones.
+  void evaluate_and_push(const std::vector<int>& edges, bool parallel);
+  /// The points in the faces around v.
+  std::size_t points_around(VertexHandle v) const;
   Candidate evaluate(OpenMesh::EdgeHandle e, Scratch& s) const;
   VertexHandle apply(const Candidate& c);
   void cost_around(VertexHandle kept);
@@ -104,7 +114,7 @@ CollapseStats CollapseLoop::run(std::size_t input_faces) {
     if (dirty_[top.edge]) {  // its star changed since it was costed: cost it again
       dirty_[top.edge] = 0;
       single_[0] = top.edge;
-      evaluate_and_push(single_);
+      evaluate_and_push(single_, false);
       continue;
     }
     if (stop.too_costly(top.cost)) {
@@ -133,7 +143,7 @@ void CollapseLoop::cost_all() {
   std::vector<int> all;
   for (auto e : m_.edges())
     if (!m_.status(e).deleted()) all.push_back(e.idx());
-  evaluate_and_push(all);
+  evaluate_and_push(all, all.size() > 256);  // waking threads costs more than a few edges take
 }
 
 /// The edges at the new vertex are costed again at once, and so are the illegal
@@ -155,16 +165,26 @@ void CollapseLoop::cost_around(VertexHandle kept) {
   };
   touch(kept);
   for (auto u : m_.vv_range(kept)) touch(u);
-  evaluate_and_push(affected_);
+  // Each star around holds about the points of the faces around the new vertex; waking
+  // the threads pays only for many (kParallelRecostPoints, docs/speed.md).
+  const bool parallel = threads_ > 1 && affected_.size() > 1 &&
+                        affected_.size() * points_around(kept) >= kParallelRecostPoints;
+  evaluate_and_push(affected_, parallel);
 }
 
-void CollapseLoop::evaluate_and_push(const std::vector<int>& edges) {
+std::size_t CollapseLoop::points_around(VertexHandle v) const {
+  std::size_t count = 0;
+  if (labeled_)
+    for (auto f : m_.vf_range(v)) count += labeled_->points(f).size();
+  return count;
+}
+
+void CollapseLoop::evaluate_and_push(const std::vector<int>& edges, bool parallel) {
   candidates_.resize(m_.n_edges());
   const int n = static_cast<int>(edges.size());
   std::exception_ptr error;
-  // Only the first costing is worth threads: waking them for the handful of
-  // edges a collapse changes costs more than it saves.
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_) if (n > 256)
+  const int chunk = n > 256 ? 64 : 1;  // the handful of re-costs after a collapse: one edge at a time
+#pragma omp parallel for schedule(dynamic, chunk) num_threads(threads_) if (parallel)
   for (int i = 0; i < n; ++i) {
     if (progress_ && progress_->cancelled()) continue;  // drain quickly; check() throws below
     try {
@@ -192,8 +212,10 @@ Candidate CollapseLoop::evaluate(OpenMesh::EdgeHandle e, Scratch& s) const {
     c.halfedge = m_.halfedge_handle(e, 1);
     if (!legality_.removable(c.halfedge)) return c;
   }
+  s.edge = -1;
   gather_star(m_, labeled_, c.halfedge, s.star);
   const Placed placed = placement_.place(s.star, legality_, cost_, s.placement, s.cost);
+  if (placed.legal) s.edge = e.idx(), s.version = version_[e.idx()] + 1;  // evaluate_and_push counts it
   c.legal = placed.legal;
   c.cost = placed.cost;
   c.position = placed.position;
@@ -202,18 +224,22 @@ Candidate CollapseLoop::evaluate(OpenMesh::EdgeHandle e, Scratch& s) const {
 
 VertexHandle CollapseLoop::apply(const Candidate& c) {
   Scratch& s = scratch_[0];
-  if (labeled_) {  // where the star's points go, computed on the star before it changes
+  const int edge = m_.edge_handle(c.halfedge).idx();
+  // Where the star's points go, computed on the star before it changes; often the
+  // candidate was the last one costed (re-costed when it reached the top of the queue).
+  if (labeled_ && !(s.edge == edge && s.version == version_[edge])) {
     gather_star(m_, labeled_, c.halfedge, s.star);
     gather_points(*labeled_, s.star.points, s.cost.points);
-    s.cost.after.evaluate(c.position, s.star.new_faces, s.cost.points, labeled_->rule());
+    s.cost.chosen.evaluate(c.position, s.star.new_faces, s.cost.points, labeled_->rule());
   }
+  s.edge = -1;
   const VertexHandle kept = m_.to_vertex_handle(c.halfedge);
   m_.collapse(c.halfedge);
   m_.set_point(kept, to_openmesh(c.position));
   // The surviving faces keep their handles: new face k is s.star.survivors[k].
   if (labeled_)
-    labeled_->take_star(s.star.faces, s.star.survivors, s.star.points, s.cost.after.assignment(),
-                        s.cost.after.sq_distances(), s.cost.after.face_labels());
+    labeled_->take_star(s.star.faces, s.star.survivors, s.star.points, s.cost.chosen.assignment(),
+                        s.cost.chosen.sq_distances(), s.cost.chosen.face_labels());
   return kept;
 }
 

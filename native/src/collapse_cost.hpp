@@ -2,6 +2,8 @@
 // the point-cloud terms (eq. 10-12) as the change from the star's current state.
 #pragma once
 
+#include <utility>
+
 #include "labeled_faces.hpp"
 #include "objectives.hpp"
 #include "point_costs.hpp"
@@ -14,8 +16,12 @@ namespace semcollapse {
 struct CostScratch {
   StarPoints points;        ///< the star's points, read once per star by start()
   StarCosts after;          ///< evaluates the star after the collapse
+  StarCosts chosen;         ///< the evaluation kept by keep(): of the placement chosen
   StarState before;         ///< of the star as it is
   int mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
+
+  /// The last placement costed becomes `chosen` (the vectors swap: nothing is copied).
+  void keep() { std::swap(after, chosen); }
 };
 
 class CollapseCost {

@@ -30,13 +30,14 @@ Placed Placement::place(const Star& star, const Legality& legality, const Collap
   placed.legal = true;
   cost.start(star, cs);
   placed.cost = cost.cost(placed.position, ls, star, cs);
+  cs.keep();
   // A label corner a single plane misses, a direct search gone astray: the
   // endpoints and the midpoint may mislabel fewer points.
   if (labeled_ && !fixed && cs.mislabel_change > 0)
     for (const Vec3& x : {star.geometry.v0, star.geometry.v1, Vec3(0.5 * (star.geometry.v0 + star.geometry.v1))}) {
       if (!legality.placement_ok(x, star)) continue;
       const double c = cost.cost(x, ls, star, cs);
-      if (c < placed.cost) placed.cost = c, placed.position = x;
+      if (c < placed.cost) placed.cost = c, placed.position = x, cs.keep();
     }
   return placed;
 }

@@ -41,7 +41,8 @@ class Placement {
 
   /// The legal placement of least cost: the objectives' solution, or where it
   /// mislabels points (not in the paper) the cheaper of the endpoints and the
-  /// midpoint; a locked v1 stays where it is.
+  /// midpoint; a locked v1 stays where it is. `cost_scratch.chosen` then holds the
+  /// star after the collapse at that placement.
   Placed place(const Star& star, const Legality& legality, const CollapseCost& cost, PlacementScratch& scratch,
                CostScratch& cost_scratch) const;
 
