@@ -20,7 +20,7 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
 
 void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
   const std::size_t m = faces.size();
-  planes_.assign(kBoundRows * m, 0.0);  // a degenerate face keeps zeros: no bound, always measured
+  planes_.assign(kBoundRows * m, 0.0f);  // a degenerate face keeps zeros: no bound, always measured
   lower_.resize(m);
   reach_ = 0;
   for (std::size_t f = 0; f < m; ++f) {
@@ -33,21 +33,23 @@ void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
     // Outward in-plane normals of the sides v->b, b->c, c->v; the side b->c measured from b.
     const Vec3 sides[3] = {b.cross(n) / b.norm(), (c - b).cross(n) / (c - b).norm(), (-c).cross(n) / c.norm()};
     for (int k = 0; k < 3; ++k) {
-      planes_[k * m + f] = n[k];
-      for (int s = 0; s < 3; ++s) planes_[(3 + 3 * s + k) * m + f] = sides[s][k];
+      planes_[k * m + f] = static_cast<float>(n[k]);
+      for (int s = 0; s < 3; ++s) planes_[(3 + 3 * s + k) * m + f] = static_cast<float>(sides[s][k]);
     }
-    planes_[12 * m + f] = sides[1].dot(b);
+    planes_[12 * m + f] = static_cast<float>(sides[1].dot(b));
   }
 }
 
 void StarCosts::lower_bounds(const Vec3& pv) {
   // Rows of planes_, one entry per face so that Eigen runs across the faces in vector
-  // registers: the normal, the sides v->b, b->c, c->v, the offset of b->c.
+  // registers (single precision: four faces at a time): the normal, the sides v->b, b->c,
+  // c->v, the offset of b->c.
   const Eigen::Index m = static_cast<Eigen::Index>(lower_.size());
-  const auto row = [&](int k) { return Eigen::Map<const Eigen::ArrayXd>(planes_.data() + k * m, m); };
-  const auto dot = [&](int k) { return row(k) * pv.x() + row(k + 1) * pv.y() + row(k + 2) * pv.z(); };
-  const auto out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0);
-  Eigen::Map<Eigen::ArrayXd>(lower_.data(), m) = dot(0).square() + out.square();
+  const float x = static_cast<float>(pv.x()), y = static_cast<float>(pv.y()), z = static_cast<float>(pv.z());
+  const auto row = [&](int k) { return Eigen::Map<const Eigen::ArrayXf>(planes_.data() + k * m, m); };
+  const auto dot = [&](int k) { return row(k) * x + row(k + 1) * y + row(k + 2) * z; };
+  const auto out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0f);
+  Eigen::Map<Eigen::ArrayXf>(lower_.data(), m) = dot(0).square() + out.square();
 }
 
 double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points) {
@@ -55,6 +57,8 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
   assignment_.resize(n);
   sq_.resize(n);
   bound_faces(v, faces);
+  // Single precision holds the bounds' magnitudes only this far.
+  const double boundable = 1e30;
   double sum = 0, nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = points[i];
@@ -62,23 +66,24 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     nearest = std::min(nearest, pv.squaredNorm());
     // A lower bound of each face's squared distance: the height over its plane and, in
     // the plane, the distance outside its farthest side. Exact where p projects inside.
-    lower_bounds(pv);
+    const double extent = reach_ + pv.cwiseAbs().sum();  // >= |pv| + reach
+    if (extent < boundable)
+      lower_bounds(pv);
+    else
+      std::fill(lower_.begin(), lower_.end(), 0.0f);
     const std::size_t first = std::min_element(lower_.begin(), lower_.end()) - lower_.begin();
     // The face of the least bound is measured first; a face whose bound exceeds the best
-    // distance so far (with a margin far above the bound's rounding) cannot be nearer, and
-    // any face as near is measured: the result is the nearest face, ties to the smallest
-    // index, whatever the order of the tries.
-    const double slack = 1e-12 * (reach_ + std::sqrt(pv.squaredNorm()));
+    // distance so far by more than the bound's rounding (single precision, about 1e-7 of
+    // `extent`) cannot be nearer, and any face as near is measured: the result is the
+    // nearest face, ties to the smallest index, whatever the order of the tries. With s
+    // the rounding, (sqrt(best) + s)^2 <= 1.01 best + 101 s^2: no square root per point.
+    const double rounding = 1e-6 * extent, beyond = 101 * rounding * rounding;
     double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
-    double limit = std::sqrt(best) * (1 + 1e-9) + slack;
     std::size_t best_face = first;
     for (std::size_t f = 0; f < m; ++f) {
-      if (f == first || lower_[f] > limit * limit) continue;
+      if (f == first || lower_[f] > 1.01 * best + beyond) continue;
       const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
-      if (d < best || (d == best && f < best_face)) {
-        best = d, best_face = f;
-        limit = std::sqrt(best) * (1 + 1e-9) + slack;
-      }
+      if (d < best || (d == best && f < best_face)) best = d, best_face = f;
     }
     assignment_[i] = static_cast<int>(best_face);
     sq_[i] = best;

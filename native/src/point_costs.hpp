@@ -61,9 +61,10 @@ class StarCosts {
   std::vector<int> assignment_, face_labels_, scratch_labels_;
   std::vector<std::size_t> offsets_, cursor_;
   EmptyFaceFill fill_;
-  std::vector<double> sq_, lower_;
+  std::vector<double> sq_;
+  std::vector<float> lower_;
   static constexpr int kBoundRows = 13;
-  std::vector<double> planes_;  ///< kBoundRows rows of one entry per face
+  std::vector<float> planes_;  ///< kBoundRows rows of one entry per face
   double reach_ = 0;  ///< farthest corner from v
   double nearest_point_sq_ = 0;
 };
