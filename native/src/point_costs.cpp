@@ -57,8 +57,8 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
   assignment_.resize(n);
   sq_.resize(n);
   bound_faces(v, faces);
-  // Single precision holds the bounds' magnitudes only this far.
-  const double boundable = 1e30;
+  // Single precision holds the bounds' squares only this far.
+  const double boundable = 1e18;
   double sum = 0, nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = points[i];
@@ -73,15 +73,17 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
       std::fill(lower_.begin(), lower_.end(), 0.0f);
     const std::size_t first = std::min_element(lower_.begin(), lower_.end()) - lower_.begin();
     // The face of the least bound is measured first; a face whose bound exceeds the best
-    // distance so far by more than the bound's rounding (single precision, about 1e-7 of
-    // `extent`) cannot be nearer, and any face as near is measured: the result is the
-    // nearest face, ties to the smallest index, whatever the order of the tries. With s
-    // the rounding, (sqrt(best) + s)^2 <= 1.01 best + 101 s^2: no square root per point.
-    const double rounding = 1e-6 * extent, beyond = 101 * rounding * rounding;
+    // distance so far by more than the bound's rounding cannot be nearer, and any face as
+    // near is measured: the result is the nearest face, ties to the smallest index,
+    // whatever the order of the tries. In single precision the bound's height and side
+    // distances are off by s < 1e-6 extent and its sum of squares by a factor 1 + 3e-7;
+    // as (a + s)^2 <= 1.01 a^2 + 101 s^2, the bound exceeds 1.02 best + 102 s^2 only when
+    // the exact one exceeds best. No square root per point.
+    const double rounding = 1e-6 * extent, beyond = 102 * rounding * rounding;
     double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
     std::size_t best_face = first;
     for (std::size_t f = 0; f < m; ++f) {
-      if (f == first || lower_[f] > 1.01 * best + beyond) continue;
+      if (f == first || lower_[f] > 1.02 * best + beyond) continue;
       const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
       if (d < best || (d == best && f < best_face)) best = d, best_face = f;
     }

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
+#include "geometry.hpp"
 #include "point_costs.hpp"
 
 using namespace semcollapse;
@@ -108,4 +110,49 @@ TEST(Costs, UnknownFaceMislabelsAllItsPoints) {
   const StarState s = costs.evaluate(fan.v, fan.faces, fan.points, LabelRule{1000.0, 0.1});
   EXPECT_EQ(costs.face_labels()[0], kUnknown);
   EXPECT_EQ(s.mislabeled, 1);
+}
+
+TEST(Costs, BoundedSearchFindsTheNearestFaceOfEveryPoint) {
+  // A folded, uneven fan of seven faces and points near and far: the pruned search
+  // gives each point the face a full search gives (the nearest, ties to the smallest index).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Vec3 v(0.1, -0.2, 0.3);
+  std::vector<NewFace> faces;
+  std::vector<Vec3> link;
+  for (int k = 0; k < 7; ++k) {
+    const double angle = 2 * M_PI * (k + 0.3 * u(random)) / 7;
+    link.push_back(v + Vec3(std::cos(angle), std::sin(angle), 0.4 * u(random)) * (1 + 0.5 * u(random)));
+  }
+  for (int k = 0; k < 7; ++k) {
+    NewFace f;
+    f.b = link[k];
+    f.c = link[(k + 1) % 7];
+    f.b_id = k;
+    f.c_id = (k + 1) % 7;
+    faces.push_back(f);
+  }
+  faces.push_back(faces[2]);  // a duplicate face: every point nearer it ties, the smaller index wins
+  StarPoints points;
+  for (int i = 0; i < 5000; ++i) {
+    const double scale = i % 10 == 0 ? 3 : 1.2;  // some far outside the fan
+    points.positions.push_back(v + scale * Vec3(u(random), u(random), 0.2 * u(random)));
+    points.values.push_back(1);
+  }
+  points.positions.push_back(v);           // on the shared corner: every face at distance 0
+  points.positions.push_back(link[3]);     // on a link vertex
+  points.values.resize(points.positions.size(), 1);
+  StarCosts costs;
+  costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
+  for (std::size_t i = 0; i < points.positions.size(); ++i) {
+    std::size_t best = 0;
+    double best_d = INFINITY;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const double d = point_triangle_sq_distance(points.positions[i], v, faces[f].b, faces[f].c);
+      if (d < best_d) best_d = d, best = f;
+    }
+    ASSERT_EQ(costs.assignment()[i], static_cast<int>(best)) << i;
+    ASSERT_EQ(costs.sq_distances()[i], best_d) << i;
+  }
+  EXPECT_EQ(costs.nearest_point_sq(), 0.0);
 }
