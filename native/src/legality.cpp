@@ -7,6 +7,7 @@
 
 namespace semcollapse {
 
+using OpenMesh::FaceHandle;
 using OpenMesh::HalfedgeHandle;
 using OpenMesh::VertexHandle;
 
@@ -73,8 +74,14 @@ bool Legality::placement_ok(const Vec3& v, const Star& s) const {
     for (std::size_t j = 0; j < n; ++j)  // faces sharing the spoke (v, c_i)
       if (j != i && s.new_faces[j].b_id == s.new_faces[i].c_id && normals[i].dot(normals[j]) < cos_max_fold_)
         return false;
-    const Vec3& outside = s.outside_normals[i];
-    if (outside != Vec3::Zero() && normals[i].dot(outside) < cos_max_fold_) return false;
+    const FaceHandle outside = s.outside[i];
+    if (outside.is_valid()) {
+      Vec3 c[3];
+      int k = 0;
+      for (auto w : mesh_.fv_range(outside)) c[k++] = to_eigen(mesh_.point(w));
+      const Vec3 no = area_normal(c[0], c[1], c[2]);
+      if (no.squaredNorm() > 0 && normals[i].dot(no.normalized()) < cos_max_fold_) return false;
+    }
   }
   return true;
 }

@@ -19,14 +19,6 @@ bool contains(const std::vector<T>& v, const T& x) {
 
 Vec3 position(const TriMesh& m, VertexHandle v) { return to_eigen(m.point(v)); }
 
-Vec3 unit_normal(const TriMesh& m, FaceHandle f) {
-  Vec3 c[3];
-  int k = 0;
-  for (auto w : m.fv_range(f)) c[k++] = position(m, w);
-  const Vec3 n = area_normal(c[0], c[1], c[2]);
-  return n.squaredNorm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
-}
-
 /// Each face of the star, rotated so that its first corner moves; those that survive as new faces.
 void gather_faces(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0, VertexHandle v1, Star& s) {
   auto moves = [&](VertexHandle v) { return v == v0 || v == v1; };
@@ -49,7 +41,6 @@ void gather_faces(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0
     const FaceHandle outside = m.opposite_face_handle(second);
     nf.outside_label = labeled && outside.is_valid() ? labeled->label(outside) : kNoLabel;
     s.outside.push_back(outside);
-    s.outside_normals.push_back(outside.is_valid() ? unit_normal(m, outside) : Vec3::Zero());
     s.new_faces.push_back(nf);
     s.survivors.push_back(f);
     s.old_normals.push_back(area_normal(tri[0], tri[1], tri[2]));
@@ -86,7 +77,6 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
   s.outside.clear();
   s.new_faces.clear();
   s.old_normals.clear();
-  s.outside_normals.clear();
   s.link_ids.clear();
   s.points.clear();
   s.geometry.v0 = position(m, v0);

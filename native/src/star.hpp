@@ -19,7 +19,6 @@ struct Star {
   std::vector<OpenMesh::FaceHandle> outside;    ///< the face across each new face's link edge (may be invalid)
   std::vector<NewFace> new_faces;
   std::vector<Vec3> old_normals;  ///< of each survivor
-  std::vector<Vec3> outside_normals;  ///< unit normal of each outside face; zero if none or degenerate
   std::vector<int> link_ids;      ///< vertex ids of geometry.link
   std::vector<int> points;        ///< ids of the points of `faces`
 };
