@@ -14,7 +14,7 @@ installs what they need (CGAL, meshoptimizer). The cities come from examples/mak
 dense cloud from benchmarks/dense_cloud.py, generated into a temporary folder; the dense case runs
 once per tool (minutes), the others --runs times.
 
-usage: benchmarks/speed.py [--build DIR] [--runs 3] [--cases bunny,fandisk,city60,...] [--tools ...]
+usage: benchmarks/speed.py [--build DIR] [--datasets DIR] [--runs 3] [--cases bunny,fandisk,city60,...] [--tools ...]
 """
 import argparse
 import os
@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DATASETS = ROOT.parent / "shared" / "datasets"
+DATASETS = ROOT.parent / "shared" / "datasets"  # --datasets overrides
 TOOLS = ["cgal-lt", "meshopt", "geometry-only", "complete"]
 
 
@@ -108,14 +108,17 @@ def quality(sc, original, cloud, out):
 
 
 def main():
+    global DATASETS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", type=Path, default=Path(os.environ.get("SEMCOLLAPSE_BUILD", ROOT / "build")))
+    parser.add_argument("--datasets", type=Path, default=DATASETS, help="folder of the Bunny and Fandisk")
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--cases", default=",".join(CASES))
     parser.add_argument("--threads", type=int, default=0, help="semcollapse's --threads (0: every core)")
     parser.add_argument("--tools", default=",".join(TOOLS))
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "speed.md")
     args = parser.parse_args()
+    DATASETS = args.datasets
     build = args.build.resolve()
     sys.path.insert(0, str(build / "python"))
     import semcollapse as sc

@@ -35,8 +35,10 @@ struct Scratch {
 };
 
 /// Points (the re-costs' edges times the points around the new vertex) from which the
-/// re-costs after a collapse run on the threads (docs/speed.md).
-constexpr std::size_t kParallelRecostPoints = 20000;
+/// re-costs after a collapse run on the threads. Waking two threads took 6-26 us on the
+/// loaded 2-core machine, costing a point for one placement about 0.1 us: 5,000 points
+/// keep the wake-up under a tenth of what the second thread takes over (docs/speed.md).
+constexpr std::size_t kParallelRecostPoints = 5000;
 
 struct QueueEntry {
   double cost;
@@ -166,7 +168,7 @@ void CollapseLoop::cost_around(VertexHandle kept) {
   touch(kept);
   for (auto u : m_.vv_range(kept)) touch(u);
   // Each star around holds about the points of the faces around the new vertex; waking
-  // the threads pays only for many (kParallelRecostPoints, docs/speed.md).
+  // the threads pays only for many (kParallelRecostPoints).
   const bool parallel = threads_ > 1 && affected_.size() > 1 &&
                         affected_.size() * points_around(kept) >= kParallelRecostPoints;
   evaluate_and_push(affected_, parallel);
