@@ -7,7 +7,8 @@ Lindstrom-Turk edge collapse, meshoptimizer's simplifier, semcollapse geometry-o
 (`--preset without_point_cloud`) and the complete method, each several times, and prints CPU and
 wall time (min and median), peak RSS and the paper's quality columns. The baselines' faces are
 labeled by majority vote (semcollapse.label_faces) before their wrong points are counted. The
-table is also written to docs/speed.md.
+table is also written to docs/speed.md, above the sections written by hand there (from its first
+"## " heading), which are kept.
 
 The baselines are built on first use from benchmarks/baselines; `scripts/setup.sh --bench`
 installs what they need (CGAL, meshoptimizer). The cities come from examples/make_city.py and the
@@ -157,7 +158,10 @@ def main():
               f"{load:.1f} at the end). Each tool ran {args.runs} times (the dense case once), semcollapse with "
               f"`--threads {args.threads}`; CPU is user + system time of the process. Baseline faces are labeled by majority vote before their wrong points are counted. "
               "Distances in the file's unit (metres for the Bunny and the cities).\n\n")
-    args.out.write_text(header + "\n".join(lines) + "\n")
+    # The hand-written sections after the table (from the first "## " heading) stay.
+    old = args.out.read_text() if args.out.exists() else ""
+    notes = old[old.index("\n## "):] if "\n## " in old else ""
+    args.out.write_text(header + "\n".join(lines) + "\n" + notes)
     print(f"\nwritten to {args.out}")
 
 

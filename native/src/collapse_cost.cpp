@@ -45,10 +45,11 @@ StarState CollapseCost::current(const Star& star, const StarPoints& points) cons
   for (OpenMesh::FaceHandle f : star.faces) {
     state.mislabeled += labeled_->mislabeled(f);
     for (auto he : mesh_.fh_range(f)) {
+      if (!on_contour(mesh_, *labeled_, he)) continue;  // first: most edges are not
       const OpenMesh::FaceHandle g = mesh_.opposite_face_handle(he);
-      const bool inside = g.is_valid() && std::find(star.faces.begin(), star.faces.end(), g) != star.faces.end();
+      const bool inside = std::find(star.faces.begin(), star.faces.end(), g) != star.faces.end();
       if (inside && g.idx() < f.idx()) continue;  // each edge once
-      if (on_contour(mesh_, *labeled_, he)) state.contour += mesh_.calc_edge_length(he);
+      state.contour += mesh_.calc_edge_length(he);
     }
   }
   return state;
