@@ -1,17 +1,21 @@
 #!/usr/bin/env python3
 """Times semcollapse against plain geometric decimation, with the quality of each result.
 
-For each case (the Bunny at 2,500 edges, the Fandisk at 1,000, generated cities) it runs CGAL's
+For each case (the Bunny at 2,500 edges, the Fandisk at 1,000, the generated cities of 60, 120 and
+240 m at 15,000 edges per 120 m square, 4 million points over 200 faces) it runs CGAL's
 Lindstrom-Turk edge collapse, meshoptimizer's simplifier, semcollapse geometry-only
 (`--preset without_point_cloud`) and the complete method, each several times, and prints CPU and
 wall time (min and median), peak RSS and the paper's quality columns. The baselines' faces are
 labeled by majority vote (semcollapse.label_faces) before their wrong points are counted. The
-table is also written to docs/speed.md.
+table is also written to docs/speed.md, above the sections written by hand there (from its first
+"## " heading), which are kept.
 
 The baselines are built on first use from benchmarks/baselines; `scripts/setup.sh --bench`
-installs what they need (CGAL, meshoptimizer).
+installs what they need (CGAL, meshoptimizer). The cities come from examples/make_city.py and the
+dense cloud from benchmarks/dense_cloud.py, generated into a temporary folder; the dense case runs
+once per tool (minutes), the others --runs times.
 
-usage: benchmarks/speed.py [--build DIR] [--runs 3] [--cases bunny,fandisk,city120] [--tools ...]
+usage: benchmarks/speed.py [--build DIR] [--datasets DIR] [--runs 3] [--cases bunny,fandisk,city60,...] [--tools ...]
 """
 import argparse
 import os
@@ -23,7 +27,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DATASETS = ROOT.parent / "shared" / "datasets"
+DATASETS = ROOT.parent / "shared" / "datasets"  # --datasets overrides
 TOOLS = ["cgal-lt", "meshopt", "geometry-only", "complete"]
 
 
@@ -36,7 +40,27 @@ def dataset_case(name, edges):
     return make
 
 
-CASES = {"bunny": dataset_case("bunny", 2500), "fandisk": dataset_case("fandisk", 1000)}
+def city_case(size):
+    def make(tmp):
+        folder = tmp / f"city{size}"
+        subprocess.run([sys.executable, ROOT / "examples" / "make_city.py", str(size), folder], check=True,
+                       stdout=subprocess.DEVNULL)
+        return folder / "city_mesh.ply", folder / "city_points.ply", round(15000 * (size / 120) ** 2)
+    return make
+
+
+def dense_case(count):
+    def make(tmp):
+        sys.path.insert(0, str(ROOT / "benchmarks"))
+        import dense_cloud
+        return (*dense_cloud.write(tmp / "dense", count), dense_cloud.TARGET_EDGES)
+    return make
+
+
+CASES = {"bunny": dataset_case("bunny", 2500), "fandisk": dataset_case("fandisk", 1000),
+         "city60": city_case(60), "city120": city_case(120), "city240": city_case(240),
+         "dense4m": dense_case(4_000_000)}
+SINGLE_RUN = {"dense4m"}  # minutes per run
 
 
 def run_measured(command):
@@ -65,12 +89,12 @@ def baselines(build):
     return binary
 
 
-def command(tool, cli, decimate, mesh, points, out, edges):
+def command(tool, cli, decimate, mesh, points, out, edges, threads):
     if tool in ("cgal-lt", "meshopt"):
         return [decimate, tool, mesh, out, str(edges)]
     preset = "complete" if tool == "complete" else "without_point_cloud"
     return [cli, "simplify", mesh, points, "-o", out, "--edges", str(edges), "--preset", preset,
-            "--quiet", "--no-metrics"]
+            "--quiet", "--no-metrics", "--threads", str(threads)]
 
 
 def quality(sc, original, cloud, out):
@@ -85,13 +109,17 @@ def quality(sc, original, cloud, out):
 
 
 def main():
+    global DATASETS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", type=Path, default=Path(os.environ.get("SEMCOLLAPSE_BUILD", ROOT / "build")))
+    parser.add_argument("--datasets", type=Path, default=DATASETS, help="folder of the Bunny and Fandisk")
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--cases", default=",".join(CASES))
+    parser.add_argument("--threads", type=int, default=0, help="semcollapse's --threads (0: every core)")
     parser.add_argument("--tools", default=",".join(TOOLS))
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "speed.md")
     args = parser.parse_args()
+    DATASETS = args.datasets
     build = args.build.resolve()
     sys.path.insert(0, str(build / "python"))
     import semcollapse as sc
@@ -109,7 +137,8 @@ def main():
             reference = None
             for tool in args.tools.split(","):
                 out = Path(tmp) / f"{case}_{tool}.ply"
-                runs = [run_measured(command(tool, cli, decimate, mesh, points, out, edges)) for _ in range(args.runs)]
+                runs = [run_measured(command(tool, cli, decimate, mesh, points, out, edges, args.threads))
+                        for _ in range(1 if case in SINGLE_RUN else args.runs)]
                 cpu = sorted(r[0] for r in runs)
                 wall = sorted(r[1] for r in runs)
                 peak = max(r[2] for r in runs)
@@ -126,10 +155,13 @@ def main():
 
     load = os.getloadavg()[0]
     header = ("# Speed\n\nGenerated by `benchmarks/speed.py` on this project's machine (2 cores, load "
-              f"{load:.1f} at the end). Each tool ran {args.runs} times; CPU is user + system time of the "
-              "process. Baseline faces are labeled by majority vote before their wrong points are counted. "
+              f"{load:.1f} at the end). Each tool ran {args.runs} times (the dense case once), semcollapse with "
+              f"`--threads {args.threads}`; CPU is user + system time of the process. Baseline faces are labeled by majority vote before their wrong points are counted. "
               "Distances in the file's unit (metres for the Bunny and the cities).\n\n")
-    args.out.write_text(header + "\n".join(lines) + "\n")
+    # The hand-written sections after the table (from the first "## " heading) stay.
+    old = args.out.read_text() if args.out.exists() else ""
+    notes = old[old.index("\n## "):] if "\n## " in old else ""
+    args.out.write_text(header + "\n".join(lines) + "\n" + notes)
     print(f"\nwritten to {args.out}")
 
 

@@ -1,5 +1,6 @@
 #include "legality.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry.hpp"
@@ -25,11 +26,20 @@ bool collapse_ok(const TriMesh& m, HalfedgeHandle h) {
   if (!apex(h, vl) || !apex(o, vr) || vl == vr) return false;
   // An interior edge between two border vertices would pinch the surface.
   if (m.is_boundary(v0) && m.is_boundary(v1) && !m.is_boundary(h) && !m.is_boundary(o)) return false;
-  // Link condition: v0 and v1 share no neighbour but the apexes.
+  // Link condition: v0 and v1 share no neighbour but the apexes. v1's neighbours are
+  // read once (into a small buffer while they fit), not once for each of v0's.
+  VertexHandle around_v1[32];
+  int count = 0;
+  for (auto b : m.vv_range(v1)) {
+    if (count == 32) break;
+    around_v1[count++] = b;
+  }
   for (auto a : m.vv_range(v0)) {
     if (a == vl || a == vr || a == v1) continue;
-    for (auto b : m.vv_range(v1))
-      if (a == b) return false;
+    if (std::find(around_v1, around_v1 + count, a) != around_v1 + count) return false;
+    if (count == 32)  // more neighbours than the buffer holds: the rest directly
+      for (auto b : m.vv_range(v1))
+        if (a == b) return false;
   }
   return true;
 }

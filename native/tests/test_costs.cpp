@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
+#include "geometry.hpp"
 #include "point_costs.hpp"
 
 using namespace semcollapse;
@@ -14,9 +16,7 @@ namespace {
 struct Fan {
   Vec3 v = Vec3::Zero();
   std::vector<NewFace> faces;
-  std::vector<Vec3> points;
-  std::vector<int> labels;
-  std::vector<int> ids;
+  StarPoints points;
 
   explicit Fan(const int (&outside)[4]) {
     const Vec3 link[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
@@ -31,14 +31,13 @@ struct Fan {
     }
   }
   void add(double x, double y, int label) {
-    ids.push_back(static_cast<int>(points.size()));
-    points.push_back({x, y, 0.01});
-    labels.push_back(label);
+    points.positions.push_back({x, y, 0.01});
+    points.values.push_back(label);
   }
   StarState evaluate(StarCosts& costs) const {
     // One point per unit area: each face (area 0.5) expects half a point, so an
     // empty one is too small to be unknown and takes its neighbours' label.
-    return costs.evaluate(v, faces, ids, points, labels, LabelRule{1.0, 0.1});
+    return costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
   }
 };
 
@@ -108,7 +107,52 @@ TEST(Costs, UnknownFaceMislabelsAllItsPoints) {
   fan.add(0.3, 0.3, 1);
   StarCosts costs;
   // 1000 points per unit area expected: one point in a face of area 0.5 is far below a tenth.
-  const StarState s = costs.evaluate(fan.v, fan.faces, fan.ids, fan.points, fan.labels, LabelRule{1000.0, 0.1});
+  const StarState s = costs.evaluate(fan.v, fan.faces, fan.points, LabelRule{1000.0, 0.1});
   EXPECT_EQ(costs.face_labels()[0], kUnknown);
   EXPECT_EQ(s.mislabeled, 1);
+}
+
+TEST(Costs, BoundedSearchFindsTheNearestFaceOfEveryPoint) {
+  // A folded, uneven fan of seven faces and points near and far: the pruned search
+  // gives each point the face a full search gives (the nearest, ties to the smallest index).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Vec3 v(0.1, -0.2, 0.3);
+  std::vector<NewFace> faces;
+  std::vector<Vec3> link;
+  for (int k = 0; k < 7; ++k) {
+    const double angle = 2 * M_PI * (k + 0.3 * u(random)) / 7;
+    link.push_back(v + Vec3(std::cos(angle), std::sin(angle), 0.4 * u(random)) * (1 + 0.5 * u(random)));
+  }
+  for (int k = 0; k < 7; ++k) {
+    NewFace f;
+    f.b = link[k];
+    f.c = link[(k + 1) % 7];
+    f.b_id = k;
+    f.c_id = (k + 1) % 7;
+    faces.push_back(f);
+  }
+  faces.push_back(faces[2]);  // a duplicate face: every point nearer it ties, the smaller index wins
+  StarPoints points;
+  for (int i = 0; i < 5000; ++i) {
+    const double scale = i % 10 == 0 ? 3 : 1.2;  // some far outside the fan
+    points.positions.push_back(v + scale * Vec3(u(random), u(random), 0.2 * u(random)));
+    points.values.push_back(1);
+  }
+  points.positions.push_back(v);           // on the shared corner: every face at distance 0
+  points.positions.push_back(link[3]);     // on a link vertex
+  points.values.resize(points.positions.size(), 1);
+  StarCosts costs;
+  costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
+  for (std::size_t i = 0; i < points.positions.size(); ++i) {
+    std::size_t best = 0;
+    double best_d = INFINITY;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const double d = point_triangle_sq_distance(points.positions[i], v, faces[f].b, faces[f].c);
+      if (d < best_d) best_d = d, best = f;
+    }
+    ASSERT_EQ(costs.assignment()[i], static_cast<int>(best)) << i;
+    ASSERT_EQ(costs.sq_distances()[i], best_d) << i;
+  }
+  EXPECT_EQ(costs.nearest_point_sq(), 0.0);
 }
