@@ -165,10 +165,15 @@ def test_ctrl_c_at_any_time(executable, small_inputs, tmp_path):
     subprocess.run(command, capture_output=True, check=True, timeout=120)
     whole = time.monotonic() - start
     (out_dir / "out.ply").unlink()
+    # Before main() the dynamic loader runs and no program can handle a signal yet:
+    # the moments start after a few times what starting the tool and exiting takes.
+    start = time.monotonic()
+    subprocess.run([executable, "--version"], capture_output=True, check=True, timeout=120)
+    startup = 3 * (time.monotonic() - start)
     outcomes = set()
     for share in np.linspace(0.05, 1.1, 20):
         process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        time.sleep(share * whole)
+        time.sleep(startup + share * whole)
         process.send_signal(signal.SIGINT)
         stderr = process.communicate(timeout=120)[1]
         assert process.returncode in (0, 130), (share, process.returncode, stderr)  # never killed by the signal
