@@ -36,9 +36,11 @@ asan() {
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
   # All but the end-to-end suites, which run 30-60 times slower under the sanitizers (the CLI run
   # below takes the whole method through them), and two SVM quality bounds: the fitted plane's
-  # angle follows libsvm's path, which this compiler's rounding changes (6.3 and 10 degrees for 6).
+  # angle follows libsvm's path, which this compiler's rounding changes (6.3 and 10 degrees for 6);
+  # and the allocation count of a warm candidate costing, a property of the Release build (gcc,
+  # -O3), which ctest checks, not of this instrumented one (clang, -O1, library assertions).
   ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
-    -E '^(Pipeline|Locks)\.|^Svm\.(NoisyLabelsGiveTheirShareOfErrorAndAClosePlane|LargeSetIsThinnedAndStillFitsAllPoints)$'
+    -E '^(Pipeline|Locks|Allocations)\.|^Svm\.(NoisyLabelsGiveTheirShareOfErrorAndAClosePlane|LargeSetIsThinnedAndStillFitsAllPoints)$'
 
   local out=$dir/cli
   rm -rf "$out" && mkdir -p "$out"

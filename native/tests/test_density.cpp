@@ -62,7 +62,9 @@ std::vector<int> sample(const QuadMesh& q, unsigned seed, const std::function<do
   std::mt19937 random(seed);
   std::vector<int> count(q.mesh.faces.size());
   for (std::size_t f = 0; f < count.size(); ++f) {
-    std::poisson_distribution<int> draw(0.5 * per_area(q.centre(f), q.normal(f)));
+    const double mean = 0.5 * per_area(q.centre(f), q.normal(f));
+    if (!(mean > 0)) continue;  // a wall seen edge-on, a hole: none (the distribution needs a mean above 0)
+    std::poisson_distribution<int> draw(mean);
     count[f] = draw(random);
   }
   return count;
