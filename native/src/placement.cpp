@@ -23,7 +23,9 @@ Placement::Placement(const TriMesh& mesh, const LabeledFaces* labeled, const std
 Placed Placement::place(const Star& star, const Legality& legality, const CollapseCost& cost, PlacementScratch& s,
                         CostScratch& cs) const {
   Placed placed;
-  const LeastSquares ls = objectives(star, s);
+  const LeastSquares geometric = geometric_objectives(star);
+  LeastSquares ls = geometric;
+  s.segmented = segmentation_ && add_segmentation_objectives(star, ls, s);
   const bool fixed = legality.locked(mesh_.to_vertex_handle(star.halfedge));
   placed.position = fixed ? star.geometry.v1 : ls.solve();
   if (!legality.placement_ok(placed.position, star)) return placed;
@@ -44,7 +46,7 @@ Placed Placement::place(const Star& star, const Legality& legality, const Collap
   // would mislabel no more points; on a city the terrain beside each boundary then
   // goes to fans of long triangles. Eq. 13 decides between the two.
   if (s.segmented && !fixed && params_.geometric_candidate && labeled_->measures_feet()) {
-    const Vec3 x = geometric_objectives(star).solve();
+    const Vec3 x = geometric.solve();
     if (legality.placement_ok(x, star)) {
       const double c = cost.cost(x, ls, star, cs);
       if (c < placed.cost) placed.cost = c, placed.position = x, cs.keep();
@@ -61,12 +63,6 @@ LeastSquares Placement::geometric_objectives(const Star& star) const {
   add_boundary_preservation(ls, g, params_.lambda3);
   add_boundary_optimisation(ls, g, params_.lambda4);
   add_triangle_shape(ls, g, params_.lambda5);
-  return ls;
-}
-
-LeastSquares Placement::objectives(const Star& star, PlacementScratch& s) const {
-  LeastSquares ls = geometric_objectives(star);
-  s.segmented = segmentation_ && add_segmentation_objectives(star, ls, s);
   return ls;
 }
 

@@ -25,7 +25,7 @@ struct PlacementScratch {
   std::vector<Vec3> svm_points;
   std::vector<char> svm_side;
   DirectSearchProblem search;
-  bool segmented = false;  ///< the last objectives() added label planes or contour points
+  bool segmented = false;  ///< the last place() added label planes or contour points
 };
 
 /// The chosen placement and its cost (eq. 13); legal false when none is legal.
@@ -55,7 +55,6 @@ class Placement {
  private:
   /// Objectives 1-5, those of geometry alone.
   LeastSquares geometric_objectives(const Star& star) const;
-  LeastSquares objectives(const Star& star, PlacementScratch& s) const;
   /// Objectives 6-7; false when they add no row.
   bool add_segmentation_objectives(const Star& star, LeastSquares& ls, PlacementScratch& s) const;
   bool fit_label_planes(const Star& star, PlacementScratch& s) const;
