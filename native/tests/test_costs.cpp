@@ -13,22 +13,27 @@ namespace {
 
 // Four new faces (v, L[k], L[k+1]) around v = 0 in the z = 0 plane, one per
 // quadrant: face 0 is (+x, +y), 1 is (-x, +y), 2 is (-x, -y), 3 is (+x, -y).
+/// The faces (v, link[k], link[k+1]) of a closed fan, the link vertices numbered in order.
+std::vector<NewFace> closed_fan(const std::vector<Vec3>& link) {
+  std::vector<NewFace> faces;
+  for (std::size_t k = 0; k < link.size(); ++k) {
+    NewFace f;
+    f.b = link[k];
+    f.c = link[(k + 1) % link.size()];
+    f.b_id = static_cast<int>(k);
+    f.c_id = static_cast<int>((k + 1) % link.size());
+    faces.push_back(f);
+  }
+  return faces;
+}
+
 struct Fan {
   Vec3 v = Vec3::Zero();
-  std::vector<NewFace> faces;
+  std::vector<NewFace> faces = closed_fan({{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}});
   StarPoints points;
 
   explicit Fan(const int (&outside)[4]) {
-    const Vec3 link[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
-    for (int k = 0; k < 4; ++k) {
-      NewFace f;
-      f.b = link[k];
-      f.c = link[(k + 1) % 4];
-      f.b_id = k;
-      f.c_id = (k + 1) % 4;
-      f.outside_label = outside[k];
-      faces.push_back(f);
-    }
+    for (int k = 0; k < 4; ++k) faces[k].outside_label = outside[k];
   }
   void add(double x, double y, int label) {
     points.positions.push_back({x, y, 0.01});
@@ -118,20 +123,12 @@ TEST(Costs, BoundedSearchFindsTheNearestFaceOfEveryPoint) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> u(-1, 1);
   const Vec3 v(0.1, -0.2, 0.3);
-  std::vector<NewFace> faces;
   std::vector<Vec3> link;
   for (int k = 0; k < 7; ++k) {
     const double angle = 2 * M_PI * (k + 0.3 * u(random)) / 7;
     link.push_back(v + Vec3(std::cos(angle), std::sin(angle), 0.4 * u(random)) * (1 + 0.5 * u(random)));
   }
-  for (int k = 0; k < 7; ++k) {
-    NewFace f;
-    f.b = link[k];
-    f.c = link[(k + 1) % 7];
-    f.b_id = k;
-    f.c_id = (k + 1) % 7;
-    faces.push_back(f);
-  }
+  std::vector<NewFace> faces = closed_fan(link);
   faces.push_back(faces[2]);  // a duplicate face: every point nearer it ties, the smaller index wins
   StarPoints points;
   for (int i = 0; i < 5000; ++i) {
