@@ -23,8 +23,9 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
+
+from results_md import run_measured
 
 ROOT = Path(__file__).resolve().parents[1]
 DATASETS = ROOT.parent / "shared" / "datasets"  # --datasets overrides
@@ -63,21 +64,14 @@ CASES = {"bunny": dataset_case("bunny", 2500), "fandisk": dataset_case("fandisk"
 SINGLE_RUN = {"dense4m"}  # minutes per run
 
 
-def run_measured(command):
+def run_measured_peak(command):
     """Runs a command; returns (cpu seconds, wall seconds, peak RSS in MiB).
 
     The peak comes from GNU time: Linux carries a process's peak RSS across fork and exec, so a
     child forked from this Python would report this Python's peak when it is the larger."""
     with tempfile.NamedTemporaryFile("r") as peak:
-        start = time.perf_counter()
-        process = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", peak.name, *map(str, command)],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        _, status, usage = os.wait4(process.pid, 0)
-        wall = time.perf_counter() - start
-        error = process.stderr.read()
-        if os.waitstatus_to_exitcode(status) != 0:
-            sys.exit(f"speed: {' '.join(map(str, command))} failed:\n{error}")
-        return usage.ru_utime + usage.ru_stime, wall, int(peak.read().split()[-1]) / 1024
+        wall, cpu, _ = run_measured(["/usr/bin/time", "-f", "%M", "-o", peak.name, *map(str, command)])
+        return cpu, wall, int(peak.read().split()[-1]) / 1024
 
 
 def baselines(build):
@@ -137,7 +131,7 @@ def main():
             reference = None
             for tool in args.tools.split(","):
                 out = Path(tmp) / f"{case}_{tool}.ply"
-                runs = [run_measured(command(tool, cli, decimate, mesh, points, out, edges, args.threads))
+                runs = [run_measured_peak(command(tool, cli, decimate, mesh, points, out, edges, args.threads))
                         for _ in range(1 if case in SINGLE_RUN else args.runs)]
                 cpu = sorted(r[0] for r in runs)
                 wall = sorted(r[1] for r in runs)
