@@ -4,6 +4,7 @@ markers, so that one benchmark's run leaves the others' tables as they are)."""
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -11,15 +12,21 @@ TITLE = "# Results\n"
 
 
 def run_measured(command):
-    """Runs a command; returns (wall seconds, CPU seconds (user + system), peak resident MiB)."""
-    start = time.perf_counter()
-    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    _, status, usage = os.wait4(process.pid, 0)
-    wall = time.perf_counter() - start
-    error = process.stderr.read()
-    if os.waitstatus_to_exitcode(status) != 0:
-        sys.exit(f"{' '.join(map(str, command))} failed:\n{error}")
-    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
+    """Runs a command; returns (wall seconds, CPU seconds (user + system), peak resident MiB).
+
+    The peak comes from GNU time, which forks the command from its own small process: Linux
+    carries a process's peak RSS across fork and exec, so a command forked from this Python
+    would report this Python's peak whenever that is the larger."""
+    with tempfile.NamedTemporaryFile("r") as peak:
+        start = time.perf_counter()
+        process = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", peak.name, *map(str, command)],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        _, status, usage = os.wait4(process.pid, 0)
+        wall = time.perf_counter() - start
+        error = process.stderr.read()
+        if os.waitstatus_to_exitcode(status) != 0:
+            sys.exit(f"{' '.join(map(str, command))} failed:\n{error}")
+        return wall, usage.ru_utime + usage.ru_stime, int(peak.read().split()[-1]) / 1024
 
 
 def write_section(path: Path, key: str, text: str):

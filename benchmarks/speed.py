@@ -64,16 +64,6 @@ CASES = {"bunny": dataset_case("bunny", 2500), "fandisk": dataset_case("fandisk"
 SINGLE_RUN = {"dense4m"}  # minutes per run
 
 
-def run_measured_peak(command):
-    """Runs a command; returns (cpu seconds, wall seconds, peak RSS in MiB).
-
-    The peak comes from GNU time: Linux carries a process's peak RSS across fork and exec, so a
-    child forked from this Python would report this Python's peak when it is the larger."""
-    with tempfile.NamedTemporaryFile("r") as peak:
-        wall, cpu, _ = run_measured(["/usr/bin/time", "-f", "%M", "-o", peak.name, *map(str, command)])
-        return cpu, wall, int(peak.read().split()[-1]) / 1024
-
-
 def baselines(build):
     """The decimate binary of benchmarks/baselines, configured and built once in BUILD/baselines."""
     binary = build / "baselines" / "decimate"
@@ -131,10 +121,10 @@ def main():
             reference = None
             for tool in args.tools.split(","):
                 out = Path(tmp) / f"{case}_{tool}.ply"
-                runs = [run_measured_peak(command(tool, cli, decimate, mesh, points, out, edges, args.threads))
+                runs = [run_measured(command(tool, cli, decimate, mesh, points, out, edges, args.threads))
                         for _ in range(1 if case in SINGLE_RUN else args.runs)]
-                cpu = sorted(r[0] for r in runs)
-                wall = sorted(r[1] for r in runs)
+                wall = sorted(r[0] for r in runs)
+                cpu = sorted(r[1] for r in runs)
                 peak = max(r[2] for r in runs)
                 if tool == "cgal-lt":
                     reference = statistics.median(cpu)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages semcollapse needs (when missing) and builds it.
 # Usage: scripts/setup.sh [--bench]    build directory: $SEMCOLLAPSE_BUILD or build/
-#        --bench also installs what benchmarks/speed.py needs (CGAL, meshoptimizer, GNU time)
+#        --bench also installs what benchmarks/speed.py needs (CGAL, meshoptimizer)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,9 +17,10 @@ packages=(
   python3-dev python3-venv pybind11-dev python3-numpy        # Python module, its venv; numpy for Blender 3.4
   blender xvfb xdotool                 # the add-on, its tests and its screenshots
   chromium                             # the glTF viewer's browser test
+  time                                 # GNU time: the benchmarks' peak memory
 )
 
-if [ "${1:-}" = --bench ]; then packages+=(libcgal-dev libmeshoptimizer-dev time); fi
+if [ "${1:-}" = --bench ]; then packages+=(libcgal-dev libmeshoptimizer-dev); fi
 # Node.js and npm for the web tools, from Debian unless the machine already has them (from anywhere).
 command -v npm >/dev/null || packages+=(nodejs npm)
 
