@@ -57,10 +57,12 @@ class CollapseLoop {
         progress_(progress),
         legality_(mesh, params, locked),
         placement_(mesh, labeled_, svm_points, params),
-        cost_(mesh, labeled_, params),
+        cost_(mesh, labeled_, params, &unsampled_),
         threads_(thread_count(params.threads)),
         scratch_(threads_) {
-    if (labeled_) labeled_->label_all(m_, params);
+    if (!labeled_) return;
+    labeled_->label_all(m_, params);
+    if (params.unsampled_surface) unsampled_.build(m_, labeled_->rule().density());
   }
 
   CollapseStats run(std::size_t input_faces);
@@ -80,6 +82,7 @@ class CollapseLoop {
   const Params& params_;
   Progress* progress_;
   const Legality legality_;
+  UnsampledSurface unsampled_;  ///< read by cost_, merged by apply
   const Placement placement_;
   const CollapseCost cost_;
   const int threads_;
@@ -236,6 +239,7 @@ VertexHandle CollapseLoop::apply(const Candidate& c) {
   }
   s.edge = -1;
   const VertexHandle kept = m_.to_vertex_handle(c.halfedge);
+  unsampled_.merge(kept.idx(), m_.from_vertex_handle(c.halfedge).idx());
   m_.collapse(c.halfedge);
   m_.set_point(kept, to_openmesh(c.position));
   // The surviving faces keep their handles: new face k is s.star.survivors[k].

@@ -35,7 +35,10 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   // surface where no point lies (beyond a thin ear's rim) costs nothing and
   // stays in the result as a spike. The vertex's own distances add the other
   // direction (see vertex_off_surface).
-  const double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
+  double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
+  if (unsampled_)
+    off += unsampled_->change(mesh_.from_vertex_handle(star.halfedge).idx(), star.geometry.v0,
+                              mesh_.to_vertex_handle(star.halfedge).idx(), star.geometry.v1, x);
   return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off) +
                  params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour));
 }

@@ -9,6 +9,7 @@
 #include "point_costs.hpp"
 #include "semcollapse/params.hpp"
 #include "star.hpp"
+#include "unsampled_surface.hpp"
 
 namespace semcollapse {
 
@@ -26,9 +27,11 @@ struct CostScratch {
 
 class CollapseCost {
  public:
-  /// `labeled` null: geometry only, C = delta C_p.
-  CollapseCost(const TriMesh& mesh, const LabeledFaces* labeled, const Params& params)
-      : mesh_(mesh), labeled_(labeled), params_(params) {}
+  /// `labeled` null: geometry only, C = delta C_p. `unsampled`, when given, adds
+  /// the surface the cloud does not sample to C_g.
+  CollapseCost(const TriMesh& mesh, const LabeledFaces* labeled, const Params& params,
+               const UnsampledSurface* unsampled = nullptr)
+      : mesh_(mesh), labeled_(labeled), params_(params), unsampled_(unsampled) {}
 
   /// Gathers the star's points and takes its current C_g, C_s and C_c: call once per star, before cost().
   void start(const Star& star, CostScratch& scratch) const;
@@ -50,6 +53,7 @@ class CollapseCost {
   const TriMesh& mesh_;
   const LabeledFaces* labeled_;
   const Params& params_;
+  const UnsampledSurface* unsampled_;
 };
 
 }  // namespace semcollapse

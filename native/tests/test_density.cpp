@@ -2,84 +2,20 @@
 // use of it (LabelRule): walls seen edge-on, holes, flight strips, uniform samples.
 #include <gtest/gtest.h>
 
-#include <map>
-#include <random>
-
 #include "density.hpp"
 #include "geometry.hpp"
 #include "labeled_faces.hpp"
 #include "labeling.hpp"
+#include "synthetic.hpp"
 
 using namespace semcollapse;
+using test::airborne;
+using test::block_scene;
+using test::fit;
+using test::QuadMesh;
+using test::sample;
 
 namespace {
-
-/// A mesh of unit quads (two faces each) with shared vertices, and the points of
-/// each face drawn by a sampler.
-struct QuadMesh {
-  Mesh mesh;
-  std::map<std::array<long, 3>, int> index;
-
-  int vertex(const Vec3& p) {
-    const std::array<long, 3> key{std::lround(p.x() * 1000), std::lround(p.y() * 1000), std::lround(p.z() * 1000)};
-    const auto [it, added] = index.emplace(key, static_cast<int>(mesh.vertices.size()));
-    if (added) mesh.vertices.push_back(p);
-    return it->second;
-  }
-  /// The quad from `corner` spanned by u and v.
-  void quad(const Vec3& corner, const Vec3& u, const Vec3& v) {
-    const int a = vertex(corner), b = vertex(corner + u), c = vertex(corner + u + v), d = vertex(corner + v);
-    mesh.faces.push_back({a, b, c});
-    mesh.faces.push_back({a, c, d});
-  }
-  Vec3 corner(int f, int k) const { return mesh.vertices[mesh.faces[f][k]]; }
-  Vec3 normal(int f) const { return area_normal(corner(f, 0), corner(f, 1), corner(f, 2)).normalized(); }
-  Vec3 centre(int f) const { return (corner(f, 0) + corner(f, 1) + corner(f, 2)) / 3; }
-};
-
-/// A 40 m x 20 m ground at z = 0 around a 10 m x 10 m, 10 m high block (walls and
-/// a flat roof), in 1 m quads.
-QuadMesh block_scene() {
-  QuadMesh q;
-  const Vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
-  for (int i = 0; i < 40; ++i)
-    for (int j = 0; j < 20; ++j) {
-      const bool under = i >= 15 && i < 25 && j >= 5 && j < 15;
-      q.quad(Vec3(i, j, under ? 10 : 0), x, y);
-    }
-  for (int k = 0; k < 10; ++k)
-    for (int h = 0; h < 10; ++h) {
-      q.quad(Vec3(15 + k, 5, h), z, x);   // the four walls, facing out
-      q.quad(Vec3(25, 5 + k, h), z, y);
-      q.quad(Vec3(15 + k, 15, h), x, z);
-      q.quad(Vec3(15, 5 + k, h), y, z);
-    }
-  return q;
-}
-
-/// Points per face: `per_area(centre, normal)` points per unit area, drawn as Poisson counts.
-std::vector<int> sample(const QuadMesh& q, unsigned seed, const std::function<double(const Vec3&, const Vec3&)>& per_area) {
-  std::mt19937 random(seed);
-  std::vector<int> count(q.mesh.faces.size());
-  for (std::size_t f = 0; f < count.size(); ++f) {
-    const double mean = 0.5 * per_area(q.centre(f), q.normal(f));
-    if (!(mean > 0)) continue;  // a wall seen edge-on, a hole: none (the distribution needs a mean above 0)
-    std::poisson_distribution<int> draw(mean);
-    count[f] = draw(random);
-  }
-  return count;
-}
-
-/// Airborne: `density` points per unit of horizontal footprint, so walls get none.
-auto airborne(double density) {
-  return [density](const Vec3&, const Vec3& n) { return density * std::abs(n.z()); };
-}
-
-DensityModel fit(const QuadMesh& q, const std::vector<int>& count, Occupancy occupancy) {
-  DensityFit fit;
-  for (std::size_t f = 0; f < count.size(); ++f) fit.add(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2), count[f]);
-  return fit.model(occupancy);
-}
 
 /// label_faces on the scene, with one point of value (roof: 6, else 2) per counted point.
 std::vector<int> labels(const QuadMesh& q, const std::vector<int>& count, Occupancy occupancy) {

@@ -28,6 +28,7 @@ class Params:
     gamma: float
     delta: float
     surface_distances: bool
+    unsampled_surface: bool
     geometric_candidate: bool
     svm_c: float
     svm_max_error: float

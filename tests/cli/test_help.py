@@ -10,8 +10,8 @@ SIMPLIFY_OPTIONS = [
     "--label-support", "--max-fold-angle", "--division-angle", "--max-division-rounds", "--occupancy",
     "--min-occupancy", "--unknown-label", "--point-fraction", "--boundaries", "--seed", "--threads",
     "--no-point-cloud", "--no-segmentation-placement", "--no-direct-search", "--no-initial-division",
-    "--no-edge-points", "--no-surface-distances", "--no-geometric-candidate", "--preset", "--label-property",
-    "--instance-property", "--classes", "--quiet", "--no-metrics",
+    "--no-edge-points", "--no-surface-distances", "--no-unsampled-surface", "--no-geometric-candidate", "--preset",
+    "--label-property", "--instance-property", "--classes", "--quiet", "--no-metrics",
 ]
 PAPER_DEFAULTS = {"--alpha": "2", "--beta": "1", "--gamma": "0.01", "--delta": "0.01", "--lambda1": "10",
                   "--lambda2": "1", "--lambda3": "10", "--lambda4": "1", "--lambda5": "1e-05", "--lambda6": "1",

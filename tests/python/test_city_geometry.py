@@ -14,23 +14,47 @@ import semcollapse as sc
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
-@pytest.fixture(scope="module")
-def city(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("city")
-    subprocess.run([sys.executable, str(EXAMPLES / "make_city.py"), "60", str(folder)], check=True,
+def make_city(folder, *options):
+    subprocess.run([sys.executable, str(EXAMPLES / "make_city.py"), "60", str(folder), *options], check=True,
                    capture_output=True)
     return sc.read_mesh(folder / "city_mesh.ply"), sc.read_points(folder / "city_points.ply")
 
 
-def metrics(city, **params):
+@pytest.fixture(scope="module")
+def city(tmp_path_factory):
+    return make_city(tmp_path_factory.mktemp("city"))
+
+
+@pytest.fixture(scope="module")
+def airborne_city(tmp_path_factory):
+    return make_city(tmp_path_factory.mktemp("airborne_city"), "--sampling", "airborne")
+
+
+def simplified(city, **params):
     mesh, points = city
     faces = mesh.faces
     edges = len(np.unique(np.sort(np.vstack([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1), axis=0))
-    result = sc.simplify(mesh.vertices, faces, points.points, points.labels, params=sc.Params(**params),
-                         target_edges=edges // 10)
-    m = sc.evaluate(mesh.vertices, faces, points.points, points.labels, result.vertices, result.faces,
+    return sc.simplify(mesh.vertices, faces, points.points, points.labels, params=sc.Params(**params),
+                       target_edges=edges // 10)
+
+
+def metrics(city, **params):
+    mesh, points = city
+    result = simplified(city, **params)
+    m = sc.evaluate(mesh.vertices, mesh.faces, points.points, points.labels, result.vertices, result.faces,
                     result.face_labels)
     return m, result.stats
+
+
+def wall_distance(city, result):
+    """Mean distance from the result's walls (faces steeper than 60 degrees) to the input surface."""
+    mesh, points = city
+    v, f = result.vertices, result.faces
+    normal = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    steep = np.abs(normal[:, 2]) < 0.5 * np.linalg.norm(normal, axis=1)
+    assert steep.sum() > 100
+    return sc.evaluate(mesh.vertices, mesh.faces, points.points, points.labels, v, f[steep],
+                       result.face_labels[steep]).mean_result_to_original
 
 
 def at_most_as_wrong(m, reference, city):
@@ -54,3 +78,16 @@ def test_the_geometric_placement_competes_with_the_label_planes(city):
     default, _ = metrics(city)
     assert default.mean_distance < 0.9 * planes_only.mean_distance
     assert at_most_as_wrong(default, planes_only, city)
+
+
+def test_walls_an_airborne_cloud_leaves_without_points_stay_on_the_input_walls(airborne_city):
+    # Walls get a few thousandths of the ground's points per m2: the points alone cannot see a
+    # wall tilting, the unsampled surface's quadrics can (geometry-only: 0.4 mm).
+    points_only = simplified(airborne_city, unsampled_surface=False)
+    default = simplified(airborne_city)
+    assert wall_distance(airborne_city, default) < 0.3 * wall_distance(airborne_city, points_only)
+    mesh, points = airborne_city
+    m = [sc.evaluate(mesh.vertices, mesh.faces, points.points, points.labels, r.vertices, r.faces, r.face_labels)
+         for r in (default, points_only)]
+    assert m[0].mean_distance < 0.8 * m[1].mean_distance
+    assert at_most_as_wrong(m[0], m[1], airborne_city)
