@@ -35,11 +35,13 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   // surface where no point lies (beyond a thin ear's rim) costs nothing and
   // stays in the result as a spike. The vertex's own distances add the other
   // direction (see vertex_off_surface).
-  double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
-  if (unsampled_)
-    off += unsampled_->change(mesh_.from_vertex_handle(star.halfedge).idx(), star.geometry.v0,
-                              mesh_.to_vertex_handle(star.halfedge).idx(), star.geometry.v1, x);
-  return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off) +
+  const double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
+  // And the points the cloud lacks where it hardly samples the surface (walls in airborne data).
+  const double unsampled =
+      unsampled_ ? unsampled_->change(mesh_.from_vertex_handle(star.halfedge).idx(), star.geometry.v0,
+                                      mesh_.to_vertex_handle(star.halfedge).idx(), star.geometry.v1, x)
+                 : 0.0;
+  return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off + unsampled) +
                  params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour));
 }
 
