@@ -36,7 +36,12 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   // stays in the result as a spike. The vertex's own distances add the other
   // direction (see vertex_off_surface).
   const double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
-  return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off) +
+  // And the points the cloud lacks where it hardly samples the surface (walls in airborne data).
+  const double unsampled =
+      unsampled_ ? unsampled_->change(mesh_.from_vertex_handle(star.halfedge).idx(), star.geometry.v0,
+                                      mesh_.to_vertex_handle(star.halfedge).idx(), star.geometry.v1, x)
+                 : 0.0;
+  return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off + unsampled) +
                  params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour));
 }
 
