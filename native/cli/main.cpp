@@ -389,6 +389,8 @@ void print_summary(const sc::Mesh& input, const sc::Result& result, const std::s
             << output << "\n"
             << "collapses: " << s.collapses << ", " << s.svm_fits
             << " SVM fits, " << s.direct_searches << " direct searches\n"
+            << "stars:     at most " << s.largest_star_points << " points, " << s.thinned_stars
+            << " costed on a sample of them\n"
             << "stopped:   " << s.stop_reason << "\n"
             << "time (s):  " << times << "\n";
 }

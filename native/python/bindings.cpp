@@ -220,6 +220,8 @@ py::dict stats_dict(const RunStats& s) {
   d["collapses"] = s.collapses;
   d["svm_fits"] = s.svm_fits;
   d["direct_searches"] = s.direct_searches;
+  d["largest_star_points"] = s.largest_star_points;
+  d["thinned_stars"] = s.thinned_stars;
   d["seconds_association"] = s.seconds_association;
   d["seconds_division"] = s.seconds_division;
   d["seconds_collapse"] = s.seconds_collapse;

@@ -1,5 +1,6 @@
 #include "collapse.hpp"
 
+#include <algorithm>
 #include <queue>
 
 #include <omp.h>
@@ -135,6 +136,10 @@ CollapseStats CollapseLoop::run(std::size_t input_faces) {
   }
   stats.svm_fits = placement_.svm_fits();
   stats.direct_searches = placement_.direct_searches();
+  for (const Scratch& s : scratch_) {
+    stats.largest_star_points = std::max(stats.largest_star_points, s.cost.largest_star);
+    stats.thinned_stars += s.cost.thinned_stars;
+  }
   return stats;
 }
 
@@ -228,10 +233,12 @@ VertexHandle CollapseLoop::apply(const Candidate& c) {
   Scratch& s = scratch_[0];
   const int edge = m_.edge_handle(c.halfedge).idx();
   // Where the star's points go, computed on the star before it changes; often the
-  // candidate was the last one costed (re-costed when it reached the top of the queue).
-  if (labeled_ && !(s.edge == edge && s.version == version_[edge])) {
-    gather_star(m_, labeled_, c.halfedge, s.star);
-    gather_points(*labeled_, s.star.points, s.cost.points);
+  // candidate was the last one costed (re-costed when it reached the top of the queue),
+  // on every point of its star unless that held more than CostedPoints::kMax.
+  const bool costed = s.edge == edge && s.version == version_[edge];
+  if (labeled_ && !(costed && s.cost.points.ids.size() == s.star.points.size())) {
+    if (!costed) gather_star(m_, labeled_, c.halfedge, s.star);
+    gather_points(*labeled_, s.star, CostedPoints::every(s.star.points.size()), s.cost.points);
     s.cost.chosen.evaluate(c.position, s.star.new_faces, s.cost.points, labeled_->rule());
   }
   s.edge = -1;

@@ -20,6 +20,8 @@ struct CollapseStats {
   std::size_t collapses = 0;
   std::size_t svm_fits = 0;
   std::size_t direct_searches = 0;
+  std::size_t largest_star_points = 0;  ///< the most points a costed star held
+  std::size_t thinned_stars = 0;        ///< star costings on a sample of its points (CostedPoints)
   std::string stop_reason;
 };
 

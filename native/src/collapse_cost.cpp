@@ -10,17 +10,23 @@ namespace semcollapse {
 void CollapseCost::start(const Star& star, CostScratch& s) const {
   if (!labeled_) return;
   // Only now, for a legal placement: read once, the points are scanned in order by each placement tried.
-  gather_points(*labeled_, star.points, s.points);
+  const CostedPoints sample(star.points.size());
+  gather_points(*labeled_, star, sample, s.points);
   s.before = current(star, s.points);
+  s.largest_star = std::max(s.largest_star, star.points.size());
+  s.thinned_stars += sample.size() < star.points.size();
 }
 
-double CollapseCost::vertex_off_surface(const Vec3& x, const Star& star, double nearest_point_sq) const {
+double CollapseCost::vertex_off_surface(const Vec3& x, const Star& star, const StarPoints& points,
+                                        double nearest_point_sq) const {
   double to_faces = INFINITY;  // the star's faces: the surface the vertex replaces
   for (const auto& f : star.geometry.faces)
     to_faces = std::min(to_faces, point_triangle_sq_distance(x, f[0], f[1], f[2]));
   if (star.points.empty()) return to_faces;
-  // Points lie about 1 / sqrt(density) apart: only farther is off the data.
-  const double beyond = std::max(0.0, std::sqrt(nearest_point_sq) - 1 / std::sqrt(labeled_->rule().density().mean()));
+  // Points lie about 1 / sqrt(density) apart, a sample of one in `weight` sqrt(weight)
+  // times that: only farther is off the data.
+  const double spacing = std::sqrt(points.weight) / std::sqrt(labeled_->rule().density().mean());
+  const double beyond = std::max(0.0, std::sqrt(nearest_point_sq) - spacing);
   return to_faces + beyond * beyond;
 }
 
@@ -29,43 +35,47 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   if (!labeled_) return cost;
   const StarState& before = s.before;
   StarState after = s.after.evaluate(x, star.new_faces, s.points, labeled_->rule());
-  if (!labeled_->feet().empty()) after.sq_distance = feet_sq_distance(x, star, s.after);
+  if (!labeled_->feet().empty()) after.sq_distance = s.points.weight * feet_sq_distance(x, star, s.points, s.after);
   s.mislabel_change = after.mislabeled - before.mislabeled;
   // C_g of the paper measures points to faces only: a vertex pushed off the
   // surface where no point lies (beyond a thin ear's rim) costs nothing and
   // stays in the result as a spike. The vertex's own distances add the other
   // direction (see vertex_off_surface).
-  const double off = vertex_off_surface(x, star, s.after.nearest_point_sq());
+  const double off = vertex_off_surface(x, star, s.points, s.after.nearest_point_sq());
   return cost + (params_.alpha * (after.sq_distance - before.sq_distance + off) +
                  params_.beta * (after.mislabeled - before.mislabeled) + params_.gamma * (after.contour - before.contour));
 }
 
-double CollapseCost::feet_sq_distance(const Star& star) const {
+double CollapseCost::feet_sq_distance(const Star& star, const StarPoints& points) const {
   const std::vector<Vec3>& feet = labeled_->feet();
   double sum = 0;
-  for (std::size_t k = 0; k < star.faces.size(); ++k) {
-    const auto& [a, b, c] = star.geometry.faces[k];  // star.faces[k]'s corners
-    for (int p : labeled_->points(star.faces[k])) sum += point_triangle_sq_distance(feet[p], a, b, c);
+  for (std::size_t k = 0; k < points.ids.size(); ++k) {
+    const auto& [a, b, c] = star.geometry.faces[points.faces[k]];  // the corners of the face it is in
+    sum += point_triangle_sq_distance(feet[points.ids[k]], a, b, c);
   }
   return sum;
 }
 
-double CollapseCost::feet_sq_distance(const Vec3& x, const Star& star, const StarCosts& after) const {
+double CollapseCost::feet_sq_distance(const Vec3& x, const Star& star, const StarPoints& points,
+                                      const StarCosts& after) const {
   const std::vector<Vec3>& feet = labeled_->feet();
   const std::vector<int>& face = after.assignment();
   double sum = 0;
-  for (std::size_t i = 0; i < star.points.size(); ++i) {
-    const NewFace& f = star.new_faces[face[i]];
-    sum += point_triangle_sq_distance(feet[star.points[i]], x, f.b, f.c);
+  for (std::size_t k = 0; k < points.ids.size(); ++k) {
+    const NewFace& f = star.new_faces[face[k]];
+    sum += point_triangle_sq_distance(feet[points.ids[k]], x, f.b, f.c);
   }
   return sum;
 }
 
 StarState CollapseCost::current(const Star& star, const StarPoints& points) const {
   StarState state;
-  state.sq_distance = labeled_->feet().empty() ? points.sq_distance : feet_sq_distance(star);
+  state.sq_distance = points.weight * (labeled_->feet().empty() ? points.sq_distance : feet_sq_distance(star, points));
+  int wrong = 0;  // as LabeledFaces::mislabeled counts them, on the costed points
+  for (std::size_t k = 0; k < points.ids.size(); ++k)
+    wrong += points.values[k] != labeled_->label(star.faces[points.faces[k]]);
+  state.mislabeled = points.weight * wrong;
   for (OpenMesh::FaceHandle f : star.faces) {
-    state.mislabeled += labeled_->mislabeled(f);
     for (auto he : mesh_.fh_range(f)) {
       if (!on_contour(mesh_, *labeled_, he)) continue;  // first: most edges are not
       const OpenMesh::FaceHandle g = mesh_.opposite_face_handle(he);

@@ -14,11 +14,13 @@ namespace semcollapse {
 
 /// Per-thread working memory of the cost of one star.
 struct CostScratch {
-  StarPoints points;        ///< the star's points, read once per star by start()
-  StarCosts after;          ///< evaluates the star after the collapse
-  StarCosts chosen;         ///< the evaluation kept by keep(): of the placement chosen
-  StarState before;         ///< of the star as it is
-  int mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
+  StarPoints points;           ///< the star's costed points (CostedPoints), read once per star by start()
+  StarCosts after;             ///< evaluates the star after the collapse
+  StarCosts chosen;            ///< the evaluation kept by keep(): of the placement chosen
+  StarState before;            ///< of the star as it is
+  double mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
+  std::size_t largest_star = 0;   ///< the most points a star start() gathered held
+  std::size_t thinned_stars = 0;  ///< stars start() gathered costed on a sample of their points
 
   /// The last placement costed becomes `chosen` (the vectors swap: nothing is copied).
   void keep() { std::swap(after, chosen); }
@@ -30,22 +32,23 @@ class CollapseCost {
   CollapseCost(const TriMesh& mesh, const LabeledFaces* labeled, const Params& params)
       : mesh_(mesh), labeled_(labeled), params_(params) {}
 
-  /// Gathers the star's points and takes its current C_g, C_s and C_c: call once per star, before cost().
+  /// Gathers the star's costed points and takes its current C_g, C_s and C_c on them:
+  /// call once per star, before cost().
   void start(const Star& star, CostScratch& scratch) const;
   /// Eq. 13 for the new vertex at x; `ls` is the placement's system (C_p its residual).
   double cost(const Vec3& x, const LeastSquares& ls, const Star& star, CostScratch& scratch) const;
 
  private:
-  /// The star as it is; `points` its gathered points.
+  /// The star as it is, on its gathered points.
   StarState current(const Star& star, const StarPoints& points) const;
-  /// C_g of the star as it is and after the collapse to x (`after` has assigned
-  /// its points), measured from the points' feet on the input surface.
-  double feet_sq_distance(const Star& star) const;
-  double feet_sq_distance(const Vec3& x, const Star& star, const StarCosts& after) const;
+  /// C_g of the points as they are and after the collapse to x (`after` has assigned
+  /// them), measured from the points' feet on the input surface; not yet weighted.
+  double feet_sq_distance(const Star& star, const StarPoints& points) const;
+  double feet_sq_distance(const Vec3& x, const Star& star, const StarPoints& points, const StarCosts& after) const;
   /// How far a new vertex at x leaves the data: its squared distance to the
-  /// star's current faces plus, squared, its distance to the star's nearest
-  /// point (at squared distance nearest_point_sq) beyond the cloud's mean spacing.
-  double vertex_off_surface(const Vec3& x, const Star& star, double nearest_point_sq) const;
+  /// star's current faces plus, squared, its distance to the nearest costed point
+  /// (at squared distance nearest_point_sq) beyond their mean spacing.
+  double vertex_off_surface(const Vec3& x, const Star& star, const StarPoints& points, double nearest_point_sq) const;
 
   const TriMesh& mesh_;
   const LabeledFaces* labeled_;

@@ -20,10 +20,12 @@ int majority_label(const int* labels, std::size_t count) {
   return best;
 }
 
-int LabelRule::label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const {
+int LabelRule::label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c,
+                     double weight) const {
   const double expected = density_.expected(a, b, c);
-  if (count > 0 && count >= min_occupancy_ * expected) return majority_label(labels, count);
-  if (significant_shortfall(count, expected)) return kUnknown;
+  const double represented = static_cast<double>(count) * weight;
+  if (count > 0 && represented >= min_occupancy_ * expected) return majority_label(labels, count);
+  if (significant_shortfall(static_cast<std::size_t>(std::llround(represented)), expected)) return kUnknown;
   return count > 0 ? majority_label(labels, count) : kNoLabel;
 }
 

@@ -41,8 +41,10 @@ class LabelRule {
   /// the shortfall means something: with the paper's one density when it expects
   /// at least one point, with a fitted model when so few points would come by
   /// chance with probability < kChance. Else it takes its points' majority, or kNoLabel
-  /// (its neighbours decide) when it holds none.
-  int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c) const;
+  /// (its neighbours decide) when it holds none. Each label stands for `weight` points
+  /// (a sample of a star's points, CostedPoints) in the occupancy.
+  int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c,
+            double weight = 1) const;
   /// Points of a face of label `label` that do not carry it.
   static int mislabeled(const int* labels, std::size_t count, int label);
   const DensityModel& density() const { return density_; }

@@ -231,6 +231,8 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   stats.collapses = collapse.collapses;
   stats.svm_fits = collapse.svm_fits;
   stats.direct_searches = collapse.direct_searches;
+  stats.largest_star_points = collapse.largest_star_points;
+  stats.thinned_stars = collapse.thinned_stars;
   stats.stop_reason = collapse.stop_reason;
   stats.seconds_collapse = clock.lap();
 

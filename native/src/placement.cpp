@@ -96,14 +96,15 @@ bool Placement::fit_label_planes(const Star& star, PlacementScratch& s) const {
   s.planes.clear();
   const auto& labels = labeled_->values();
   const std::size_t planes = s.labels.size() == 2 ? 1 : s.labels.size();
+  const CostedPoints sample(star.points.size());  // the training sets bounded as the costs are
   bool good = true;
   for (std::size_t k = 0; k < planes; ++k) {
     const int label = s.labels[k];
     for (bool svm_points_only : {true, false}) {  // edge points first; all points when one side has none
       s.svm_key.clear();
       std::size_t positives = 0;
-      for (int p : star.points)
-        if (contains(s.labels, labels[p]) && (!svm_points_only || svm_points_[p])) {
+      for (std::size_t i = 0; i < sample.size(); ++i)
+        if (const int p = star.points[sample[i]]; contains(s.labels, labels[p]) && (!svm_points_only || svm_points_[p])) {
           s.svm_key.push_back(static_cast<std::uint32_t>(p) << 1 | (labels[p] == label));
           positives += labels[p] == label;
         }
@@ -144,7 +145,9 @@ void Placement::search_placement(const Star& star, PlacementScratch& s) const {
   q.normal = normal.normalized();
   q.points.clear();
   q.labels.clear();
-  for (int p : star.points) {
+  const CostedPoints sample(star.points.size());
+  for (std::size_t i = 0; i < sample.size(); ++i) {
+    const int p = star.points[sample[i]];
     q.points.push_back(labeled_->cloud()[p]);
     q.labels.push_back(labeled_->values()[p]);
   }

@@ -11,8 +11,8 @@ namespace semcollapse {
 StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, const StarPoints& points,
                               const LabelRule& rule) {
   StarState state;
-  state.sq_distance = assign_points(v, faces, points.positions);
-  state.mislabeled = label_faces(v, faces, points.values, rule);
+  state.sq_distance = points.weight * assign_points(v, faces, points.positions);
+  state.mislabeled = points.weight * label_faces(v, faces, points.values, points.weight, rule);
   fill_empty_faces(v, faces);
   state.contour = contour(v, faces);
   return state;
@@ -96,7 +96,7 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
 }
 
 int StarCosts::label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& values,
-                           const LabelRule& rule) {
+                           double weight, const LabelRule& rule) {
   // The labels grouped by face (a counting sort) so that each face reads its own slice.
   const std::size_t n = values.size();
   offsets_.assign(faces.size() + 1, 0);
@@ -110,7 +110,7 @@ int StarCosts::label_faces(const Vec3& v, const std::vector<NewFace>& faces, con
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const int* face_labels = scratch_labels_.data() + offsets_[f];
     const std::size_t count = offsets_[f + 1] - offsets_[f];
-    face_labels_[f] = rule.label(face_labels, count, v, faces[f].b, faces[f].c);
+    face_labels_[f] = rule.label(face_labels, count, v, faces[f].b, faces[f].c, weight);
     mislabeled += LabelRule::mislabeled(face_labels, count, face_labels_[f]);
   }
   return mislabeled;

@@ -2,6 +2,8 @@
 // evaluated on the faces the collapse would create.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 #include "labeled_faces.hpp"
@@ -16,16 +18,51 @@ struct NewFace {
   int outside_label = kNoLabel;  ///< label of the face across (b, c), kNoLabel on the border
 };
 
-/// The points of a star, gathered contiguously: every placement tried reads them in order.
+/// The points of a star its placements are costed on. Costing a placement associates
+/// each point to the new faces, so on a tiny mesh under a dense cloud (a star of
+/// hundreds of thousands of points) each candidate would cost in proportion. Up to
+/// kMax points all are costed; beyond, kMax of them evenly spread, a stride over the
+/// star's points in their gathered order (face after face, so that each face keeps its
+/// share), each standing for weight() points: C_g and C_s are the sample's sums times
+/// the weight, and the rule sees a face's sample count times the weight. The label
+/// planes train on the same sample. The collapse applied still associates every point.
+class CostedPoints {
+ public:
+  /// Above the largest star of the complete runs on the Bunny (2,500 edges: 1,079
+  /// points), the Fandisk (1,000 edges: 12,139) and the generated cities (60 m at 1,500
+  /// edges: 1,273; 120 m at 15,000: 348), so that they are costed on every point as
+  /// before; a star of the dense cloud (200 faces, 400,000 points) holds up to 216,000.
+  /// A placement costs its points in about 0.1 us each (docs/speed.md): at most 2 ms.
+  static constexpr std::size_t kMax = 20000;
+
+  /// Of a star of `star_points` points; `max` other than kMax for the collapse applied (every point) and tests.
+  explicit CostedPoints(std::size_t star_points, std::size_t max = kMax)
+      : n_(star_points), count_(std::min(star_points, max)) {}
+  static CostedPoints every(std::size_t star_points) { return CostedPoints(star_points, star_points); }
+  std::size_t size() const { return count_; }
+  /// The index, among the star's points, of costed point k.
+  std::size_t operator[](std::size_t k) const { return k * n_ / count_; }
+  /// How many of the star's points each costed point stands for: 1 when all are costed.
+  double weight() const { return count_ < n_ ? static_cast<double>(n_) / static_cast<double>(count_) : 1.0; }
+
+ private:
+  std::size_t n_, count_;
+};
+
+/// The costed points of a star (CostedPoints), gathered contiguously: every placement
+/// tried reads them in order.
 struct StarPoints {
   std::vector<Vec3> positions;
   std::vector<int> values;  ///< what the labels follow (LabeledFaces::values)
+  std::vector<int> ids;     ///< point ids
+  std::vector<int> faces;   ///< the index in Star::faces of the face each is in now
   double sq_distance = 0;   ///< the sum of their squared distances to the faces they are in now
+  double weight = 1;        ///< the star's points each stands for (CostedPoints::weight)
 };
 
 struct StarState {
   double sq_distance = 0;  ///< C_g: sum of squared point-to-face distances (eq. 10)
-  int mislabeled = 0;      ///< C_s: points not of their face's majority label (eq. 11)
+  double mislabeled = 0;   ///< C_s: points not of their face's majority label (eq. 11)
   double contour = 0;      ///< C_c: length of edges between faces of different labels (eq. 12)
 };
 
@@ -33,7 +70,7 @@ struct StarState {
 class StarCosts {
  public:
   /// Associates each point to its nearest new face and returns the state after
-  /// the collapse. `assignment()` and `face_labels()` then hold the result; an
+  /// the collapse, its sums scaled by points.weight. `assignment()` and `face_labels()` then hold the result; an
   /// empty new face too small to expect a point takes the label sharing most edge
   /// length with it among its outside face and the new faces beside it.
   StarState evaluate(const Vec3& v, const std::vector<NewFace>& faces, const StarPoints& points,
@@ -53,7 +90,7 @@ class StarCosts {
   double assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points);
   /// Each new face's label by the rule (face_labels_); returns C_s.
   int label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& values,
-                  const LabelRule& rule);
+                  double weight, const LabelRule& rule);
   void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces);
   /// C_c of the new faces.
   double contour(const Vec3& v, const std::vector<NewFace>& faces) const;

@@ -88,18 +88,28 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
       for (int p : labeled->points(f)) s.points.push_back(p);
 }
 
-void gather_points(const LabeledFaces& labeled, const std::vector<int>& ids, StarPoints& points) {
+void gather_points(const LabeledFaces& labeled, const Star& star, const CostedPoints& sample, StarPoints& points) {
   const std::vector<Vec3>& cloud = labeled.cloud();
   const std::vector<int>& values = labeled.values();
-  points.positions.resize(ids.size());
-  points.values.resize(ids.size());
+  const std::size_t n = sample.size();
+  points.positions.resize(n);
+  points.values.resize(n);
+  points.ids.resize(n);
+  points.faces.resize(n);
   double sq = 0;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    points.positions[i] = cloud[ids[i]];
-    points.values[i] = values[ids[i]];
-    sq += labeled.sq_distance(ids[i]);
+  std::size_t next_face = 0, face_end = 0;  // star.points holds the faces' points face after face
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = sample[k];
+    while (i >= face_end) face_end += labeled.points(star.faces[next_face++]).size();
+    const int id = star.points[i];
+    points.positions[k] = cloud[id];
+    points.values[k] = values[id];
+    points.ids[k] = id;
+    points.faces[k] = static_cast<int>(next_face - 1);
+    sq += labeled.sq_distance(id);
   }
   points.sq_distance = sq;
+  points.weight = sample.weight();
 }
 
 bool on_contour(const TriMesh& m, const LabeledFaces& labeled, HalfedgeHandle he) {

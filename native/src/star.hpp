@@ -27,8 +27,9 @@ struct Star {
 /// the labels of the outside faces and the points.
 void gather_star(const TriMesh& mesh, const LabeledFaces* labeled, OpenMesh::HalfedgeHandle h, Star& star);
 
-/// The positions and values of the points `ids`, and the sum of their current squared distances.
-void gather_points(const LabeledFaces& labeled, const std::vector<int>& ids, StarPoints& points);
+/// The star's points that `sample` picks (of star.points): positions, values, ids, faces
+/// and the sum of their current squared distances.
+void gather_points(const LabeledFaces& labeled, const Star& star, const CostedPoints& sample, StarPoints& points);
 
 /// The edge of `he` lies between two faces of different labels.
 bool on_contour(const TriMesh& mesh, const LabeledFaces& labeled, OpenMesh::HalfedgeHandle he);

@@ -10,6 +10,7 @@
 #include "collapse.hpp"
 #include "geometry.hpp"
 #include "labeled_faces.hpp"
+#include "point_costs.hpp"
 #include "semcollapse/io.hpp"
 #include "semcollapse/metrics.hpp"
 #include "synthetic.hpp"
@@ -73,6 +74,19 @@ TEST(LabeledFaces, CollapsesWithPointsKeepTheStateExact) {
   const CollapseRun run(mesh, cloud, 400);
   EXPECT_GE(run.stats.collapses, 400u);  // a border collapse removes 2 edges only
   EXPECT_GT(run.stats.svm_fits, 0u);  // the label planes took part
+  expect_exact_state(run.tri, run.labeled);
+}
+
+TEST(LabeledFaces, CollapsesOfStarsCostedOnASampleStillMoveEveryPoint) {
+  // 60,000 points on 32 faces: the stars hold more than CostedPoints::kMax points, their
+  // candidates are costed on a sample, and the collapse applied still takes every point.
+  const Mesh mesh = test::height_field(4, 4, test::bumps);
+  const PointCloud cloud =
+      test::sample_cloud(60000, 4, test::bumps, [](double x, double y) { return x + 0.37 * y < 2.3 ? 11 : 2; });
+  const CollapseRun run(mesh, cloud, 10);
+  EXPECT_GE(run.stats.collapses, 10u);
+  EXPECT_GT(run.stats.largest_star_points, CostedPoints::kMax);
+  EXPECT_GT(run.stats.thinned_stars, 0u);
   expect_exact_state(run.tri, run.labeled);
 }
 

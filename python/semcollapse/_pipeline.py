@@ -92,6 +92,10 @@ class RunStats(Record):
     collapses: int
     svm_fits: int
     direct_searches: int
+    largest_star_points: int
+    """The most points the star of a costed candidate held."""
+    thinned_stars: int
+    """Candidates costed on an even sample of their star's points (more than about 20,000: a dense cloud on a small mesh)."""
     seconds_association: float
     seconds_division: float
     seconds_collapse: float

@@ -21,6 +21,8 @@ struct RunStats {
   std::size_t collapses = 0;
   std::size_t svm_fits = 0;
   std::size_t direct_searches = 0;
+  std::size_t largest_star_points = 0;  ///< the most points the star of a costed candidate held
+  std::size_t thinned_stars = 0;        ///< candidates costed on a sample of their star's points (a dense cloud)
   double seconds_association = 0, seconds_division = 0, seconds_collapse = 0, seconds_labeling = 0;
   std::string stop_reason;  ///< "target edges", "target ratio", "max cost", "no legal collapse"
 };
