@@ -19,8 +19,8 @@ struct CostScratch {
   StarCosts chosen;            ///< the evaluation kept by keep(): of the placement chosen
   StarState before;            ///< of the star as it is
   double mislabel_change = 0;  ///< mislabeled points gained by the last placement costed
-  std::size_t largest_star = 0;   ///< the most points a star start() gathered held
-  std::size_t thinned_stars = 0;  ///< stars start() gathered costed on a sample of their points
+  std::size_t largest_star = 0;   ///< the most points of a star start() took
+  std::size_t thinned_stars = 0;  ///< stars start() took on a sample of their points
 
   /// The last placement costed becomes `chosen` (the vectors swap: nothing is copied).
   void keep() { std::swap(after, chosen); }

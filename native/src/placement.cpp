@@ -103,11 +103,13 @@ bool Placement::fit_label_planes(const Star& star, PlacementScratch& s) const {
     for (bool svm_points_only : {true, false}) {  // edge points first; all points when one side has none
       s.svm_key.clear();
       std::size_t positives = 0;
-      for (std::size_t i = 0; i < sample.size(); ++i)
-        if (const int p = star.points[sample[i]]; contains(s.labels, labels[p]) && (!svm_points_only || svm_points_[p])) {
+      for (std::size_t i = 0; i < sample.size(); ++i) {
+        const int p = star.points[sample[i]];
+        if (contains(s.labels, labels[p]) && (!svm_points_only || svm_points_[p])) {
           s.svm_key.push_back(static_cast<std::uint32_t>(p) << 1 | (labels[p] == label));
           positives += labels[p] == label;
         }
+      }
       if (positives > 0 && positives < s.svm_key.size()) break;
     }
     PlaneFit fit;
