@@ -53,7 +53,8 @@ def main():
             sys.exit("dense_cloud: --write takes exactly one COUNT")
         print(*write(args.write, args.counts[0]))
         return
-    print("points   association  division  collapse  labeling  (s per 100k points)  faces after division  collapses")
+    print("points   association  division  collapse  labeling  (s per 100k points)  faces after division  collapses"
+          "  largest star  stars on a sample")
     for count in args.counts:
         mesh, points, labels = scene(count)
         result = sc.simplify(mesh.vertices, mesh.faces, points, labels, target_edges=TARGET_EDGES,
@@ -62,7 +63,7 @@ def main():
         per = 1e5 / count
         print(f"{count:7d}  {s.seconds_association * per:11.2f}  {s.seconds_division * per:8.2f}  "
               f"{s.seconds_collapse * per:8.2f}  {s.seconds_labeling * per:8.2f}  {'':19}  "
-              f"{s.faces_after_division:20d}  {s.collapses:9d}")
+              f"{s.faces_after_division:20d}  {s.collapses:9d}  {s.largest_star_points:12d}  {s.thinned_stars:17d}")
 
 
 if __name__ == "__main__":
