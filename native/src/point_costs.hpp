@@ -29,9 +29,10 @@ struct NewFace {
 class CostedPoints {
  public:
   /// Above the largest star of the complete runs on the Bunny (2,500 edges: 1,079
-  /// points), the Fandisk (1,000 edges: 12,139) and the generated cities (60 m at 1,500
-  /// edges: 1,273; 120 m at 15,000: 348), so that they are costed on every point as
-  /// before; a star of the dense cloud (200 faces, 400,000 points) holds up to 216,000.
+  /// points), the Fandisk (1,000 edges: 12,139; 15,471 in the Table 1 ablations) and the
+  /// generated cities (60 m at 1,500 edges: 1,273; 120 m at 15,000: 348), so that they are
+  /// costed on every point as before; a star of the dense cloud (200 faces, 400,000
+  /// points) holds up to 216,000.
   /// A placement costs its points in about 0.1 us each (docs/speed.md): at most 2 ms.
   static constexpr std::size_t kMax = 20000;
 
