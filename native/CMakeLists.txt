@@ -10,6 +10,9 @@ target_link_libraries(semcollapse_core PUBLIC Eigen3::Eigen OpenMeshCore nanofla
 target_link_libraries(semcollapse_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(semcollapse_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(semcollapse_core PRIVATE -Wall -Wextra)
+# The SVM solver rounds as libsvm's compiled code does (svm.h's library, built without fused
+# multiply-add) only if no a*b+c is fused, whatever -march a build chooses.
+set_source_files_properties(src/linear_svc.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 add_executable(semcollapse cli/main.cpp cli/georef.cpp)
 target_link_libraries(semcollapse PRIVATE semcollapse_core CLI11::CLI11 ${CMAKE_DL_LIBS})

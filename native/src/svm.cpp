@@ -68,28 +68,24 @@ std::vector<std::size_t> training_indices(const std::vector<char>& positive) {
 // tilts the plane out of the surface (figures: docs/measurements.md, "SVM").
 constexpr double kMaxUnitFrameC = 100;
 
-// The decision w.x - rho > 0 for the positive side, in the unit frame; w = 0 on failure.
-struct UnitPlane {
-  Vec3 w = Vec3::Zero();
-  double rho = 0;
-};
+constexpr double kEps = 1e-3;  // libsvm's default stopping tolerance
 
-UnitPlane train(const std::vector<Vec3>& points, const std::vector<char>& positive, const Frame& frame,
-                double c) {
-  const std::vector<std::size_t> indices = training_indices(positive);
-  const std::size_t l = indices.size();
+}  // namespace
+
+UnitPlane libsvm_linear_svc(const std::vector<Vec3>& x, const std::vector<char>& positive, double c, double eps) {
+  silence_libsvm();
+  const std::size_t l = x.size();
   std::vector<svm_node> nodes(4 * l);
   std::vector<svm_node*> rows(l);
   std::vector<double> targets(l);
   for (std::size_t i = 0; i < l; ++i) {
-    const Vec3 x = frame.to_local(points[indices[i]]);
     svm_node* row = &nodes[4 * i];
-    row[0] = {1, x.x()};
-    row[1] = {2, x.y()};
-    row[2] = {3, x.z()};
+    row[0] = {1, x[i].x()};
+    row[1] = {2, x[i].y()};
+    row[2] = {3, x[i].z()};
     row[3] = {-1, 0};
     rows[i] = row;
-    targets[i] = positive[indices[i]] ? 1 : -1;
+    targets[i] = positive[i] ? 1 : -1;
   }
   svm_problem problem{static_cast<int>(l), targets.data(), rows.data()};
 
@@ -97,8 +93,8 @@ UnitPlane train(const std::vector<Vec3>& points, const std::vector<char>& positi
   param.svm_type = C_SVC;
   param.kernel_type = LINEAR;
   param.cache_size = 1;  // MB: the kernel is a 3-D dot product, cheaper to recompute than to cache
-  param.eps = 1e-3;
-  param.C = std::min(c, kMaxUnitFrameC);
+  param.eps = eps;
+  param.C = c;
   param.shrinking = 1;
   if (svm_check_parameter(&problem, &param)) return {};
 
@@ -117,8 +113,6 @@ UnitPlane train(const std::vector<Vec3>& points, const std::vector<char>& positi
   return plane;
 }
 
-}  // namespace
-
 PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector<char>& positive, double c) {
   if (points.size() != positive.size())
     throw std::invalid_argument("fit_separating_plane: one flag per point expected");
@@ -128,8 +122,14 @@ PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector
   const Frame frame = unit_frame(points);
   if (!(frame.scale > 0)) return fit;
 
-  silence_libsvm();
-  const UnitPlane unit = train(points, positive, frame, c);
+  const std::vector<std::size_t> indices = training_indices(positive);
+  std::vector<Vec3> x(indices.size());
+  std::vector<char> sides(indices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    x[i] = frame.to_local(points[indices[i]]);
+    sides[i] = positive[indices[i]];
+  }
+  const UnitPlane unit = solve_linear_svc(x, sides, std::min(c, kMaxUnitFrameC), kEps);
   const double w_norm = unit.w.norm();
   if (!(w_norm > 0)) return fit;
 

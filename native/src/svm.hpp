@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "linear_svc.hpp"
 #include "semcollapse/mesh.hpp"
 
 namespace semcollapse {
@@ -23,12 +24,17 @@ struct PlaneFit {
   double error_fraction = 1;  ///< share of the points on the wrong side
 };
 
-/// Soft-margin linear SVM (libsvm, C-SVC, linear kernel) on 3-D points; thread-safe.
+/// Soft-margin linear SVM (libsvm's C-SVC with a linear kernel, solved by `solve_linear_svc`,
+/// which gives libsvm's planes bit for bit) on 3-D points; thread-safe.
 /// The points are centred at their mean and scaled by their RMS radius, and `c`
 /// applies in that unit frame, capped at 100 (see docs/measurements.md: above it the plane barely
 /// changes while libsvm's time explodes on noisy labels). More than 300 points are
 /// thinned deterministically for training; error_fraction counts all of them.
 PlaneFit fit_separating_plane(const std::vector<Vec3>& points, const std::vector<char>& positive, double c);
+
+/// The reference for `solve_linear_svc`: libsvm's own `svm_train` on the same problem (C-SVC,
+/// linear kernel, shrinking, a 1 MB kernel cache); w = 0 where libsvm refuses it or finds one class.
+UnitPlane libsvm_linear_svc(const std::vector<Vec3>& x, const std::vector<char>& positive, double c, double eps);
 
 /// Fits already made, by their training set, so that the same set is not fitted twice: an
 /// edge costed again while its star's labeled points stayed, or another edge over the same

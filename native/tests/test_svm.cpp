@@ -133,3 +133,56 @@ TEST(PlaneFitCache, GivesBackTheFitOfTheSameSetInTheSameOrderOnly) {
   EXPECT_FALSE(cache.find({7 << 1, 3 << 1, 12 << 1 | 1}, found));      // a point on the other side
   EXPECT_FALSE(cache.find({7 << 1 | 1, 3 << 1}, found));               // a point fewer
 }
+
+namespace {
+
+/// Training sets of the shapes the label planes meet, in a unit frame: separable or not,
+/// a few points or a few hundred, repeated points, all points in one plane.
+std::vector<Labeled> solver_problems() {
+  std::vector<Labeled> problems;
+  std::mt19937 random(42);
+  std::uniform_int_distribution<int> size(2, 120);
+  for (unsigned k = 0; k < 400; ++k) {
+    const int count = k % 40 == 0 ? 300 : size(random);
+    const double gap = k % 3 == 0 ? 0.1 : 0;
+    const double flip = k % 4 == 0 ? 0 : 0.02 * (k % 5);
+    Labeled set = sample(count, gap, flip, 1000 + k);
+    if (k % 7 == 0)
+      for (Vec3& p : set.points) p.z() = 0;  // a flat star: one feature carries nothing
+    if (k % 11 == 0 && set.points.size() > 4) {  // the same point on both sides
+      set.points[1] = set.points[0];
+      set.positive[1] = !set.positive[0];
+    }
+    if (std::count(set.positive.begin(), set.positive.end(), 1) % static_cast<long>(set.points.size()) == 0)
+      set.positive[0] = !set.positive[0];  // both sides present
+    problems.push_back(set);
+  }
+  return problems;
+}
+
+}  // namespace
+
+TEST(LinearSvc, GivesLibsvmsPlanesBitForBit) {
+  // C = 0.5 holds many multipliers at the bound, C = 100 is the label planes' cap.
+  const std::vector<Labeled> problems = solver_problems();
+  for (std::size_t k = 0; k < problems.size(); ++k)
+    for (const double c : {0.5, 100.0}) {
+      const Labeled& set = problems[k];
+      const UnitPlane reference = libsvm_linear_svc(set.points, set.positive, c, 1e-3);
+      const UnitPlane plane = solve_linear_svc(set.points, set.positive, c, 1e-3);
+      ASSERT_GT(reference.w.norm(), 0) << k;
+      // EXPECT_EQ on doubles compares the bits' values: the same plane, not a close one.
+      EXPECT_EQ(plane.w.x(), reference.w.x()) << k << " C " << c;
+      EXPECT_EQ(plane.w.y(), reference.w.y()) << k << " C " << c;
+      EXPECT_EQ(plane.w.z(), reference.w.z()) << k << " C " << c;
+      EXPECT_EQ(plane.rho, reference.rho) << k << " C " << c;
+    }
+}
+
+TEST(LinearSvc, RefusesWhatLibsvmRefuses) {
+  const Labeled set = sample(30, 0, 0.05, 7);
+  EXPECT_EQ(solve_linear_svc(set.points, set.positive, 0, 1e-3).w, Vec3::Zero());
+  EXPECT_EQ(solve_linear_svc(set.points, set.positive, 1, 0).w, Vec3::Zero());
+  EXPECT_EQ(solve_linear_svc(set.points, std::vector<char>(30, 1), 1, 1e-3).w, Vec3::Zero());
+  EXPECT_EQ(libsvm_linear_svc(set.points, std::vector<char>(30, 1), 1, 1e-3).w, Vec3::Zero());
+}
