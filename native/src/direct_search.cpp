@@ -24,7 +24,8 @@ struct Line {
   Vec2 normal;
   double offset;
   Line(const Vec2& s, const Vec2& t) : normal(Vec2(s.y() - t.y(), t.x() - s.x()).normalized()), offset(normal.dot(s)) {}
-  double signed_distance(const Vec2& p) const { return normal.dot(p) - offset; }
+  // normal.x() * x + normal.y() * y, as Vec2::dot sums it.
+  double signed_distance(double x, double y) const { return (normal.x() * x + normal.y() * y) - offset; }
 };
 
 // Distance from p to the counter-clockwise triangle abc, 0 inside. Outside, the
@@ -86,6 +87,14 @@ class Search {
     }
     bin_points(projected, labels);
     weights_.resize(link_.size() * distinct_.size());
+    // A face's side on the link does not move with v: its distances are measured once.
+    link_distances_.resize(link_.size() * xs_.size());
+    for (std::size_t f = 0; f < link_.size(); ++f) {
+      const Line side(link_[f][0], link_[f][1]);
+      for (std::size_t i = 0; i < xs_.size(); ++i)
+        link_distances_[f * xs_.size() + i] = side.signed_distance(xs_[i], ys_[i]);
+    }
+    depth_.resize(xs_.size());
   }
 
   Vec2 project(const Vec3& x) const { return {(x - origin_).dot(u_), (x - origin_).dot(w_)}; }
@@ -112,21 +121,31 @@ class Search {
     for (std::size_t f = 0; f < link_.size(); ++f) {
       const Vec2& a = link_[f][0];
       const Vec2& b = link_[f][1];
-      const Line sides[3] = {{v, a}, {a, b}, {b, v}};
+      const Line to_a(v, a), from_b(b, v);
       const Vec2 lo = v.cwiseMin(a).cwiseMin(b).array() - reach;
       const Vec2 hi = v.cwiseMax(a).cwiseMax(b).array() + reach;
       double* face_weights = weights_.data() + f * n_labels;  // not &weights_[...]: empty without points
+      const double* link_distance = link_distances_.data() + f * xs_.size();
       const int col0 = column(lo.x()), col1 = column(hi.x());
-      for (int r = row(lo.y()), last_row = row(hi.y()); r <= last_row; ++r)
-        for (std::size_t i = cell_start_[r * columns_ + col0], end = cell_start_[r * columns_ + col1 + 1]; i < end; ++i) {
-          const Vec2& p = points_[i];
-          if (p.x() < lo.x() || p.x() > hi.x() || p.y() < lo.y() || p.y() > hi.y()) continue;
-          const double depth =
-              std::min({sides[0].signed_distance(p), sides[1].signed_distance(p), sides[2].signed_distance(p)});
+      for (int r = row(lo.y()), last_row = row(hi.y()); r <= last_row; ++r) {
+        const std::size_t begin = cell_start_[r * columns_ + col0], end = cell_start_[r * columns_ + col1 + 1];
+        // The depth inside the face, the least signed distance to its sides, of the whole
+        // run first: a loop without branches, which the compiler vectorises.
+        for (std::size_t i = begin; i < end; ++i) {
+          const double d0 = to_a.signed_distance(xs_[i], ys_[i]), d1 = link_distance[i];
+          const double d2 = from_b.signed_distance(xs_[i], ys_[i]);
+          const double d01 = d1 < d0 ? d1 : d0;  // the minimum, in a form that maps to minpd
+          depth_[i] = d2 < d01 ? d2 : d01;
+        }
+        for (std::size_t i = begin; i < end; ++i) {
+          const double depth = depth_[i];
           if (depth <= -width) continue;  // beyond a side's line by the width: beyond the face
+          const Vec2 p(xs_[i], ys_[i]);
+          if (p.x() < lo.x() || p.x() > hi.x() || p.y() < lo.y() || p.y() > hi.y()) continue;
           const double membership = depth >= 0 ? 1 : 1 - triangle_distance(p, v, a, b) / width;
           if (membership > 0) face_weights[labels_[i]] += membership;
         }
+      }
     }
     double total = 0, mixed = 0;
     for (std::size_t f = 0; f < link_.size(); ++f) {
@@ -173,11 +192,13 @@ class Search {
     }
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
     std::vector<std::size_t> next(cell_start_.begin(), cell_start_.end() - 1);
-    points_.resize(projected.size());
+    xs_.resize(projected.size());
+    ys_.resize(projected.size());
     labels_.resize(projected.size());
     for (std::size_t i = 0; i < projected.size(); ++i) {  // counting sort: stable within a cell
       const std::size_t slot = next[cell[i]]++;
-      points_[slot] = projected[i];
+      xs_[slot] = projected[i].x();
+      ys_[slot] = projected[i].y();
       labels_[slot] = labels[i];
     }
   }
@@ -191,8 +212,10 @@ class Search {
   Vec3 origin_, u_, w_;
   double scale_;
   std::vector<std::array<Vec2, 2>> link_;
-  std::vector<Vec2> points_;   // cell by cell
-  std::vector<int> labels_;    // index into distinct_
+  std::vector<double> xs_, ys_;  // the points' coordinates, cell by cell
+  std::vector<int> labels_;      // index into distinct_
+  std::vector<double> link_distances_;  // per new face, each point's signed distance to its link side
+  std::vector<double> depth_;           // the impurity's scratch: per point, its depth in one face
   Vec2 grid_lo_, cell_scale_;  // cells per unit along u and w
   int columns_ = 1, rows_ = 1;
   std::vector<std::size_t> cell_start_;  // first point of each cell, and the end
