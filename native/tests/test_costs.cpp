@@ -138,6 +138,7 @@ TEST(Costs, BoundedSearchFindsTheNearestFaceOfEveryPoint) {
   }
   points.positions.push_back(v);           // on the shared corner: every face at distance 0
   points.positions.push_back(link[3]);     // on a link vertex
+  points.positions.push_back(v + Vec3(3e18, -1e18, 5e17));  // beyond single precision's bounds: all measured
   points.values.resize(points.positions.size(), 1);
   StarCosts costs;
   costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
