@@ -21,6 +21,7 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
 void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
   const std::size_t m = faces.size();
   planes_.assign(kBoundRows * m, 0.0f);  // a degenerate face keeps zeros: no bound, always measured
+  lower_.resize(m);
   reach_ = 0;
   for (std::size_t f = 0; f < m; ++f) {
     const Vec3 b = faces[f].b - v, c = faces[f].c - v;  // relative to v, as the points will be
@@ -39,29 +40,16 @@ void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
   }
 }
 
-void StarCosts::lower_bounds(const Vec3& v, const std::vector<Vec3>& points) {
-  // Rows of planes_, one entry per face: the normal, the sides v->b, b->c, c->v, the offset
-  // of b->c. Face by face over all the points, so that the compiler runs across the points
-  // in vector registers (single precision: four points at a time).
-  const std::size_t n = points.size(), m = planes_.size() / kBoundRows;
-  pv_.resize(3 * n);
-  unbounded_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 pv = points[i] - v;
-    for (int k = 0; k < 3; ++k) pv_[k * n + i] = static_cast<float>(pv[k]);
-    if (!(reach_ + pv.cwiseAbs().sum() < kBoundable)) unbounded_.push_back(i);
-  }
-  lower_.resize(m * n);
-  const Eigen::Index count = static_cast<Eigen::Index>(n);
-  const Eigen::Map<const Eigen::ArrayXf> x(pv_.data(), count), y(pv_.data() + n, count), z(pv_.data() + 2 * n, count);
-  for (std::size_t f = 0; f < m; ++f) {
-    const auto row = [&](int k) { return planes_[k * m + f]; };
-    const auto dot = [&](int k) { return row(k) * x + row(k + 1) * y + row(k + 2) * z; };
-    const auto out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0f);
-    Eigen::Map<Eigen::ArrayXf>(lower_.data() + f * n, count) = dot(0).square() + out.square();
-  }
-  for (std::size_t i : unbounded_)  // no bound: every face is measured
-    for (std::size_t f = 0; f < m; ++f) lower_[f * n + i] = 0;
+void StarCosts::lower_bounds(const Vec3& pv) {
+  // Rows of planes_, one entry per face so that Eigen runs across the faces in vector
+  // registers (single precision: four faces at a time): the normal, the sides v->b, b->c,
+  // c->v, the offset of b->c.
+  const Eigen::Index m = static_cast<Eigen::Index>(lower_.size());
+  const float x = static_cast<float>(pv.x()), y = static_cast<float>(pv.y()), z = static_cast<float>(pv.z());
+  const auto row = [&](int k) { return Eigen::Map<const Eigen::ArrayXf>(planes_.data() + k * m, m); };
+  const auto dot = [&](int k) { return row(k) * x + row(k + 1) * y + row(k + 2) * z; };
+  const auto out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0f);
+  Eigen::Map<Eigen::ArrayXf>(lower_.data(), m) = dot(0).square() + out.square();
 }
 
 double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points) {
@@ -69,19 +57,21 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
   assignment_.resize(n);
   sq_.resize(n);
   bound_faces(v, faces);
-  lower_bounds(v, points);
+  // Single precision holds the bounds' squares only this far.
+  const double boundable = 1e18;
   double sum = 0, nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = points[i];
     const Vec3 pv = p - v;
     nearest = std::min(nearest, pv.squaredNorm());
-    // A lower bound of each face's squared distance: the height over its plane and, in the
-    // plane, the distance outside its farthest side. Exact where p projects inside.
+    // A lower bound of each face's squared distance: the height over its plane and, in
+    // the plane, the distance outside its farthest side. Exact where p projects inside.
     const double extent = reach_ + pv.cwiseAbs().sum();  // >= |pv| + reach
-    auto lower = [&](std::size_t f) { return lower_[f * n + i]; };
-    std::size_t first = 0;  // the first least bound
-    for (std::size_t f = 1; f < m; ++f)
-      if (lower(f) < lower(first)) first = f;
+    if (extent < boundable)
+      lower_bounds(pv);
+    else
+      std::fill(lower_.begin(), lower_.end(), 0.0f);
+    const std::size_t first = std::min_element(lower_.begin(), lower_.end()) - lower_.begin();
     // The face of the least bound is measured first; a face whose bound exceeds the best
     // distance so far by more than the bound's rounding cannot be nearer, and any face as
     // near is measured: the result is the nearest face, ties to the smallest index,
@@ -93,7 +83,7 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
     std::size_t best_face = first;
     for (std::size_t f = 0; f < m; ++f) {
-      if (f == first || lower(f) > 1.02 * best + beyond) continue;
+      if (f == first || lower_[f] > 1.02 * best + beyond) continue;
       const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
       if (d < best || (d == best && f < best_face)) best = d, best_face = f;
     }

@@ -47,8 +47,8 @@ class StarCosts {
  private:
   /// The planes that bound each new face's distance from below (see lower_bounds), relative to v.
   void bound_faces(const Vec3& v, const std::vector<NewFace>& faces);
-  /// lower_[f n + i]: a lower bound of the squared distance from point i to new face f.
-  void lower_bounds(const Vec3& v, const std::vector<Vec3>& points);
+  /// lower_[f]: a lower bound of the squared distance from v + pv to new face f.
+  void lower_bounds(const Vec3& pv);
   /// Each point to its nearest new face (assignment_, sq_), nearest_point_sq_; returns C_g.
   double assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points);
   /// Each new face's label by the rule (face_labels_); returns C_s.
@@ -63,9 +63,6 @@ class StarCosts {
   EmptyFaceFill fill_;
   std::vector<double> sq_;
   std::vector<float> lower_;
-  std::vector<float> pv_;  ///< the points relative to v, in single precision: all x, all y, all z
-  std::vector<std::size_t> unbounded_;  ///< points too far for single precision's bounds
-  static constexpr double kBoundable = 1e18;  ///< how far single precision holds the bounds' squares
   static constexpr int kBoundRows = 13;
   std::vector<float> planes_;  ///< kBoundRows rows of one entry per face
   double reach_ = 0;  ///< farthest corner from v
