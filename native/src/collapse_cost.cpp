@@ -81,9 +81,13 @@ StarState CollapseCost::current(const Star& star, const StarPoints& points) cons
     wrong += points.values[k] != labeled_->label(star.faces[points.faces[k]]);
   state.mislabeled = points.weight * wrong;
   for (OpenMesh::FaceHandle f : star.faces) {
+    const int label = labeled_->label(f);
+    if (label == kNoLabel) continue;  // no edge of f is on a contour (on_contour)
     for (auto he : mesh_.fh_range(f)) {
-      if (!on_contour(mesh_, *labeled_, he)) continue;  // first: most edges are not
       const OpenMesh::FaceHandle g = mesh_.opposite_face_handle(he);
+      if (!g.is_valid()) continue;
+      const int other = labeled_->label(g);
+      if (other == kNoLabel || other == label) continue;  // first: most edges are not on a contour
       const bool inside = std::find(star.faces.begin(), star.faces.end(), g) != star.faces.end();
       if (inside && g.idx() < f.idx()) continue;  // each edge once
       state.contour += mesh_.calc_edge_length(he);

@@ -76,11 +76,6 @@ std::vector<int>& LabeledFaces::points(OpenMesh::FaceHandle f) {
   return face_points_[f.idx()];
 }
 
-const std::vector<int>& LabeledFaces::points(OpenMesh::FaceHandle f) const {
-  static const std::vector<int> none;
-  return static_cast<std::size_t>(f.idx()) < face_points_.size() ? face_points_[f.idx()] : none;
-}
-
 void LabeledFaces::label_all(const TriMesh& mesh, const Params& params) {
   face_points_.resize(mesh.n_faces());
   const auto corners = [&](OpenMesh::FaceHandle f, Vec3* c) {

@@ -123,7 +123,9 @@ class LabeledFaces {
   /// Lists point i in face point_face[i].
   void assign(const std::vector<int>& point_face);
   std::vector<int>& points(OpenMesh::FaceHandle f);
-  const std::vector<int>& points(OpenMesh::FaceHandle f) const;
+  const std::vector<int>& points(OpenMesh::FaceHandle f) const {  // inline: every star reads it per face
+    return static_cast<std::size_t>(f.idx()) < face_points_.size() ? face_points_[f.idx()] : no_points_;
+  }
 
   /// Fits the rule's density model (params.occupancy) on the live faces of `mesh`
   /// and their points, labels every live face by the rule (params.min_occupancy)
@@ -147,6 +149,7 @@ class LabeledFaces {
   const std::vector<int>& values_;
   std::vector<Vec3> feet_;
   std::vector<std::vector<int>> face_points_;
+  std::vector<int> no_points_;  ///< of a face past face_points_
   std::vector<int> label_, mislabeled_;
   std::vector<double> sq_distance_;
   LabelRule rule_;

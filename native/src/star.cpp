@@ -19,40 +19,50 @@ bool contains(const std::vector<T>& v, const T& x) {
 
 Vec3 position(const TriMesh& m, VertexHandle v) { return to_eigen(m.point(v)); }
 
-/// Each face of the star, rotated so that its first corner moves; those that survive as new faces.
-void gather_faces(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0, VertexHandle v1, Star& s) {
+/// Face f of the star, rotated so that its first corner moves, from `first`, a halfedge
+/// of f from a moving vertex; it survives as a new face unless incident to both.
+void add_face(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0, VertexHandle v1, FaceHandle f,
+              HalfedgeHandle first, Star& s) {
   auto moves = [&](VertexHandle v) { return v == v0 || v == v1; };
-  for (VertexHandle v : {v0, v1})
-    for (auto f : m.vf_range(v))
-      if (!contains(s.faces, FaceHandle(f))) s.faces.push_back(f);
-  for (FaceHandle f : s.faces) {
-    HalfedgeHandle first = m.halfedge_handle(f);
+  HalfedgeHandle second = m.next_halfedge_handle(first);
+  VertexHandle b = m.to_vertex_handle(first), c = m.to_vertex_handle(second);
+  if (moves(b) || moves(c)) {  // incident to both: rotated from its own halfedge, as it always was
+    first = m.halfedge_handle(f);
     while (!moves(m.from_vertex_handle(first))) first = m.next_halfedge_handle(first);
-    const HalfedgeHandle second = m.next_halfedge_handle(first);
-    const VertexHandle a = m.from_vertex_handle(first), b = m.to_vertex_handle(first), c = m.to_vertex_handle(second);
-    const std::array<Vec3, 3> tri = {position(m, a), position(m, b), position(m, c)};
-    s.geometry.faces.push_back(tri);
-    if (moves(b) || moves(c)) continue;  // incident to both: vanishes
-    NewFace nf;
-    nf.b = tri[1];
-    nf.c = tri[2];
-    nf.b_id = b.idx();
-    nf.c_id = c.idx();
-    const FaceHandle outside = m.opposite_face_handle(second);
-    nf.outside_label = labeled && outside.is_valid() ? labeled->label(outside) : kNoLabel;
-    s.outside.push_back(outside);
-    s.new_faces.push_back(nf);
-    s.survivors.push_back(f);
-    s.old_normals.push_back(area_normal(tri[0], tri[1], tri[2]));
+    second = m.next_halfedge_handle(first);
+    b = m.to_vertex_handle(first);
+    c = m.to_vertex_handle(second);
   }
+  const VertexHandle a = m.from_vertex_handle(first);
+  const std::array<Vec3, 3> tri = {position(m, a), position(m, b), position(m, c)};
+  s.geometry.faces.push_back(tri);
+  if (moves(b) || moves(c)) return;  // vanishes
+  NewFace nf;
+  nf.b = tri[1];
+  nf.c = tri[2];
+  nf.b_id = b.idx();
+  nf.c_id = c.idx();
+  const FaceHandle outside = m.opposite_face_handle(second);
+  nf.outside_label = labeled && outside.is_valid() ? labeled->label(outside) : kNoLabel;
+  s.outside.push_back(outside);
+  s.new_faces.push_back(nf);
+  s.survivors.push_back(f);
+  s.old_normals.push_back(area_normal(tri[0], tri[1], tri[2]));
 }
 
-/// The border edges around the star, oriented along their loops, and the link vertices.
-void gather_border_and_link(const TriMesh& m, VertexHandle v0, VertexHandle v1, Star& s) {
+/// One circulation of each moving vertex's outgoing halfedges gives the star's faces (in
+/// the order of vf_range, which visits the faces of these halfedges), the border edges
+/// around the star, oriented along their loops, and the link vertices.
+void gather_around(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0, VertexHandle v1, Star& s) {
   auto moves = [&](VertexHandle v) { return v == v0 || v == v1; };
   EdgeStar& star = s.geometry;
   for (VertexHandle v : {v0, v1})
     for (auto he : m.voh_range(v)) {
+      const FaceHandle f = m.face_handle(he);
+      if (f.is_valid() && !contains(s.faces, f)) {
+        s.faces.push_back(f);
+        add_face(m, labeled, v0, v1, f, he, s);
+      }
       const VertexHandle w = m.to_vertex_handle(he);
       if (v == v1 && w == v0) continue;  // the edge itself, seen from v0 already
       if (m.is_boundary(he))
@@ -81,8 +91,7 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
   s.points.clear();
   s.geometry.v0 = position(m, v0);
   s.geometry.v1 = position(m, v1);
-  gather_faces(m, labeled, v0, v1, s);
-  gather_border_and_link(m, v0, v1, s);
+  gather_around(m, labeled, v0, v1, s);
   if (labeled)
     for (FaceHandle f : s.faces)
       for (int p : labeled->points(f)) s.points.push_back(p);
@@ -110,13 +119,6 @@ void gather_points(const LabeledFaces& labeled, const Star& star, const CostedPo
   }
   points.sq_distance = sq;
   points.weight = sample.weight();
-}
-
-bool on_contour(const TriMesh& m, const LabeledFaces& labeled, HalfedgeHandle he) {
-  const FaceHandle f = m.face_handle(he), g = m.opposite_face_handle(he);
-  if (!f.is_valid() || !g.is_valid()) return false;
-  const int a = labeled.label(f), b = labeled.label(g);
-  return a != kNoLabel && b != kNoLabel && a != b;
 }
 
 }  // namespace semcollapse

@@ -31,7 +31,13 @@ void gather_star(const TriMesh& mesh, const LabeledFaces* labeled, OpenMesh::Hal
 /// and the sum of their current squared distances.
 void gather_points(const LabeledFaces& labeled, const Star& star, const CostedPoints& sample, StarPoints& points);
 
-/// The edge of `he` lies between two faces of different labels.
-bool on_contour(const TriMesh& mesh, const LabeledFaces& labeled, OpenMesh::HalfedgeHandle he);
+/// The edge of `he` lies between two faces of different labels. Inline: the costs
+/// ask it of every edge of every star.
+inline bool on_contour(const TriMesh& m, const LabeledFaces& labeled, OpenMesh::HalfedgeHandle he) {
+  const OpenMesh::FaceHandle f = m.face_handle(he), g = m.opposite_face_handle(he);
+  if (!f.is_valid() || !g.is_valid()) return false;
+  const int a = labeled.label(f), b = labeled.label(g);
+  return a != kNoLabel && b != kNoLabel && a != b;
+}
 
 }  // namespace semcollapse
