@@ -18,10 +18,37 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
   return state;
 }
 
+namespace {
+
+constexpr std::size_t kLanes = StarCosts::kLanes;
+using Lanes = Eigen::Array<float, kLanes, 1>;
+
+/// lower[f] for the faces of `blocks` blocks of planes (StarCosts::planes_), a lower bound
+/// of the squared distance from v + pv to face f; returns the face of the least bound among
+/// the first m (the new faces, not the padding), the first of equal ones.
+std::size_t lower_bounds(const float* planes, std::size_t blocks, const Vec3& pv, std::size_t m, float* lower) {
+  const float x = static_cast<float>(pv.x()), y = static_cast<float>(pv.y()), z = static_cast<float>(pv.z());
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const float* r = planes + b * StarCosts::kBoundRows * kLanes;
+    const auto row = [r](int k) { return Eigen::Map<const Lanes>(r + k * kLanes); };
+    const auto dot = [&](int k) { return Lanes(row(k) * x + row(k + 1) * y + row(k + 2) * z); };
+    const Lanes out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0f);
+    Eigen::Map<Lanes>(lower + b * kLanes) = dot(0).square() + out.square();
+  }
+  std::size_t least = 0;
+  for (std::size_t f = 1; f < m; ++f)
+    if (lower[f] < lower[least]) least = f;
+  return least;
+}
+
+}  // namespace
+
 void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
   const std::size_t m = faces.size();
-  planes_.assign(kBoundRows * m, 0.0f);  // a degenerate face keeps zeros: no bound, always measured
-  lower_.resize(m);
+  blocks_ = (m + kLanes - 1) / kLanes;
+  // A degenerate face, and the padding of the last block, keep zeros: no bound, always measured.
+  planes_.assign(blocks_ * kBoundRows * kLanes, 0.0f);
+  lower_.resize(blocks_ * kLanes);
   reach_ = 0;
   for (std::size_t f = 0; f < m; ++f) {
     const Vec3 b = faces[f].b - v, c = faces[f].c - v;  // relative to v, as the points will be
@@ -32,24 +59,14 @@ void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
     const Vec3 n = normal / length;
     // Outward in-plane normals of the sides v->b, b->c, c->v; the side b->c measured from b.
     const Vec3 sides[3] = {b.cross(n) / b.norm(), (c - b).cross(n) / (c - b).norm(), (-c).cross(n) / c.norm()};
+    float* block = planes_.data() + f / kLanes * kBoundRows * kLanes + f % kLanes;
+    const auto put = [&](int row, double value) { block[row * kLanes] = static_cast<float>(value); };
     for (int k = 0; k < 3; ++k) {
-      planes_[k * m + f] = static_cast<float>(n[k]);
-      for (int s = 0; s < 3; ++s) planes_[(3 + 3 * s + k) * m + f] = static_cast<float>(sides[s][k]);
+      put(k, n[k]);
+      for (int s = 0; s < 3; ++s) put(3 + 3 * s + k, sides[s][k]);
     }
-    planes_[12 * m + f] = static_cast<float>(sides[1].dot(b));
+    put(12, sides[1].dot(b));
   }
-}
-
-void StarCosts::lower_bounds(const Vec3& pv) {
-  // Rows of planes_, one entry per face so that Eigen runs across the faces in vector
-  // registers (single precision: four faces at a time): the normal, the sides v->b, b->c,
-  // c->v, the offset of b->c.
-  const Eigen::Index m = static_cast<Eigen::Index>(lower_.size());
-  const float x = static_cast<float>(pv.x()), y = static_cast<float>(pv.y()), z = static_cast<float>(pv.z());
-  const auto row = [&](int k) { return Eigen::Map<const Eigen::ArrayXf>(planes_.data() + k * m, m); };
-  const auto dot = [&](int k) { return row(k) * x + row(k + 1) * y + row(k + 2) * z; };
-  const auto out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0f);
-  Eigen::Map<Eigen::ArrayXf>(lower_.data(), m) = dot(0).square() + out.square();
 }
 
 double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points) {
@@ -57,6 +74,7 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
   assignment_.resize(n);
   sq_.resize(n);
   bound_faces(v, faces);
+  float* lower = lower_.data();
   // Single precision holds the bounds' squares only this far.
   const double boundable = 1e18;
   double sum = 0, nearest = std::numeric_limits<double>::infinity();
@@ -67,11 +85,11 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     // A lower bound of each face's squared distance: the height over its plane and, in
     // the plane, the distance outside its farthest side. Exact where p projects inside.
     const double extent = reach_ + pv.cwiseAbs().sum();  // >= |pv| + reach
+    std::size_t first = 0;
     if (extent < boundable)
-      lower_bounds(pv);
+      first = lower_bounds(planes_.data(), blocks_, pv, m, lower);
     else
       std::fill(lower_.begin(), lower_.end(), 0.0f);
-    const std::size_t first = std::min_element(lower_.begin(), lower_.end()) - lower_.begin();
     // The face of the least bound is measured first; a face whose bound exceeds the best
     // distance so far by more than the bound's rounding cannot be nearer, and any face as
     // near is measured: the result is the nearest face, ties to the smallest index,
@@ -81,11 +99,12 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     // the exact one exceeds best. No square root per point.
     const double rounding = 1e-6 * extent, beyond = 102 * rounding * rounding;
     double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
+    double limit = 1.02 * best + beyond;  // the bound beyond which a face cannot be as near
     std::size_t best_face = first;
     for (std::size_t f = 0; f < m; ++f) {
-      if (f == first || lower_[f] > 1.02 * best + beyond) continue;
+      if (f == first || lower[f] > limit) continue;
       const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
-      if (d < best || (d == best && f < best_face)) best = d, best_face = f;
+      if (d < best || (d == best && f < best_face)) best = d, best_face = f, limit = 1.02 * best + beyond;
     }
     assignment_[i] = static_cast<int>(best_face);
     sq_[i] = best;

@@ -70,6 +70,9 @@ struct StarState {
 /// Reusable evaluator: no allocation once warmed up.
 class StarCosts {
  public:
+  static constexpr int kBoundRows = 13;
+  static constexpr std::size_t kLanes = 4;  ///< floats in a vector register (SSE)
+
   /// Associates each point to its nearest new face and returns the state after
   /// the collapse, its sums scaled by points.weight. `assignment()` and `face_labels()` then hold the result; an
   /// empty new face too small to expect a point takes the label sharing most edge
@@ -85,8 +88,6 @@ class StarCosts {
  private:
   /// The planes that bound each new face's distance from below (see lower_bounds), relative to v.
   void bound_faces(const Vec3& v, const std::vector<NewFace>& faces);
-  /// lower_[f]: a lower bound of the squared distance from v + pv to new face f.
-  void lower_bounds(const Vec3& pv);
   /// Each point to its nearest new face (assignment_, sq_), nearest_point_sq_; returns C_g.
   double assign_points(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<Vec3>& points);
   /// Each new face's label by the rule (face_labels_); returns C_s.
@@ -101,8 +102,12 @@ class StarCosts {
   EmptyFaceFill fill_;
   std::vector<double> sq_;
   std::vector<float> lower_;
-  static constexpr int kBoundRows = 13;
-  std::vector<float> planes_;  ///< kBoundRows rows of one entry per face
+  /// Per block of kLanes new faces, kBoundRows rows of kLanes entries (one per face) that
+  /// bound their distances from below, relative to v: the normal, the outward in-plane normals
+  /// of the sides v->b, b->c, c->v, the offset of b->c. A block is read into vector registers
+  /// (single precision: four faces at a time) from one address, with no scalar tail.
+  std::vector<float> planes_;
+  std::size_t blocks_ = 0;  ///< the new faces rounded up to whole blocks
   double reach_ = 0;  ///< farthest corner from v
   double nearest_point_sq_ = 0;
 };

@@ -118,38 +118,41 @@ TEST(Costs, UnknownFaceMislabelsAllItsPoints) {
 }
 
 TEST(Costs, BoundedSearchFindsTheNearestFaceOfEveryPoint) {
-  // A folded, uneven fan of seven faces and points near and far: the pruned search
-  // gives each point the face a full search gives (the nearest, ties to the smallest index).
+  // Folded, uneven fans and points near and far: the pruned search gives each point the
+  // face a full search gives (the nearest, ties to the smallest index). The fans have 5 to
+  // 10 faces, so that the bounds' rows are padded (to a multiple of four faces) or not, and
+  // one evaluator costs them all, larger and smaller stars in turn, as the collapse does.
   std::mt19937 random(7);
   std::uniform_real_distribution<double> u(-1, 1);
   const Vec3 v(0.1, -0.2, 0.3);
-  std::vector<Vec3> link;
-  for (int k = 0; k < 7; ++k) {
-    const double angle = 2 * M_PI * (k + 0.3 * u(random)) / 7;
-    link.push_back(v + Vec3(std::cos(angle), std::sin(angle), 0.4 * u(random)) * (1 + 0.5 * u(random)));
-  }
-  std::vector<NewFace> faces = closed_fan(link);
-  faces.push_back(faces[2]);  // a duplicate face: every point nearer it ties, the smaller index wins
-  StarPoints points;
-  for (int i = 0; i < 5000; ++i) {
-    const double scale = i % 10 == 0 ? 3 : 1.2;  // some far outside the fan
-    points.positions.push_back(v + scale * Vec3(u(random), u(random), 0.2 * u(random)));
-    points.values.push_back(1);
-  }
-  points.positions.push_back(v);           // on the shared corner: every face at distance 0
-  points.positions.push_back(link[3]);     // on a link vertex
-  points.values.resize(points.positions.size(), 1);
   StarCosts costs;
-  costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
-  for (std::size_t i = 0; i < points.positions.size(); ++i) {
-    std::size_t best = 0;
-    double best_d = INFINITY;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      const double d = point_triangle_sq_distance(points.positions[i], v, faces[f].b, faces[f].c);
-      if (d < best_d) best_d = d, best = f;
+  for (int count : {7, 4, 9, 5, 6, 8}) {
+    std::vector<Vec3> link;
+    for (int k = 0; k < count; ++k) {
+      const double angle = 2 * M_PI * (k + 0.3 * u(random)) / count;
+      link.push_back(v + Vec3(std::cos(angle), std::sin(angle), 0.4 * u(random)) * (1 + 0.5 * u(random)));
     }
-    ASSERT_EQ(costs.assignment()[i], static_cast<int>(best)) << i;
-    ASSERT_EQ(costs.sq_distances()[i], best_d) << i;
+    std::vector<NewFace> faces = closed_fan(link);
+    faces.push_back(faces[2]);  // a duplicate face: every point nearer it ties, the smaller index wins
+    StarPoints points;
+    for (int i = 0; i < 2000; ++i) {
+      const double scale = i % 10 == 0 ? 3 : 1.2;  // some far outside the fan
+      points.positions.push_back(v + scale * Vec3(u(random), u(random), 0.2 * u(random)));
+    }
+    points.positions.push_back(v);        // on the shared corner: every face at distance 0
+    points.positions.push_back(link[3]);  // on a link vertex
+    points.values.resize(points.positions.size(), 1);
+    costs.evaluate(v, faces, points, LabelRule{1.0, 0.1});
+    for (std::size_t i = 0; i < points.positions.size(); ++i) {
+      std::size_t best = 0;
+      double best_d = INFINITY;
+      for (std::size_t f = 0; f < faces.size(); ++f) {
+        const double d = point_triangle_sq_distance(points.positions[i], v, faces[f].b, faces[f].c);
+        if (d < best_d) best_d = d, best = f;
+      }
+      ASSERT_EQ(costs.assignment()[i], static_cast<int>(best)) << count << " faces, point " << i;
+      ASSERT_EQ(costs.sq_distances()[i], best_d) << count << " faces, point " << i;
+    }
+    EXPECT_EQ(costs.nearest_point_sq(), 0.0);
   }
-  EXPECT_EQ(costs.nearest_point_sq(), 0.0);
 }
