@@ -24,21 +24,24 @@ constexpr std::size_t kLanes = StarCosts::kLanes;
 using Lanes = Eigen::Array<float, kLanes, 1>;
 
 /// lower[f] for the faces of `blocks` blocks of planes (StarCosts::planes_), a lower bound
-/// of the squared distance from v + pv to face f; returns the face of the least bound among
-/// the first m (the new faces, not the padding), the first of equal ones.
-std::size_t lower_bounds(const float* planes, std::size_t blocks, const Vec3& pv, std::size_t m, float* lower) {
+/// of the squared distance from v + pv to face f, and least[b] the least of block b's;
+/// returns the face of the least bound, the first of equal ones.
+std::size_t lower_bounds(const float* planes, std::size_t blocks, const Vec3& pv, float* lower, float* least) {
   const float x = static_cast<float>(pv.x()), y = static_cast<float>(pv.y()), z = static_cast<float>(pv.z());
+  std::size_t least_block = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
     const float* r = planes + b * StarCosts::kBoundRows * kLanes;
     const auto row = [r](int k) { return Eigen::Map<const Lanes>(r + k * kLanes); };
     const auto dot = [&](int k) { return Lanes(row(k) * x + row(k + 1) * y + row(k + 2) * z); };
     const Lanes out = dot(3).max(dot(6) - row(12)).max(dot(9)).max(0.0f);
-    Eigen::Map<Lanes>(lower + b * kLanes) = dot(0).square() + out.square();
+    const Lanes bound = dot(0).square() + out.square();
+    Eigen::Map<Lanes>(lower + b * kLanes) = bound;
+    least[b] = bound.minCoeff();
+    if (least[b] < least[least_block]) least_block = b;
   }
-  std::size_t least = 0;
-  for (std::size_t f = 1; f < m; ++f)
-    if (lower[f] < lower[least]) least = f;
-  return least;
+  std::size_t f = least_block * kLanes;
+  while (lower[f] != least[least_block]) ++f;
+  return f;
 }
 
 }  // namespace
@@ -46,9 +49,13 @@ std::size_t lower_bounds(const float* planes, std::size_t blocks, const Vec3& pv
 void StarCosts::bound_faces(const Vec3& v, const std::vector<NewFace>& faces) {
   const std::size_t m = faces.size();
   blocks_ = (m + kLanes - 1) / kLanes;
-  // A degenerate face, and the padding of the last block, keep zeros: no bound, always measured.
+  // A degenerate face keeps zeros: no bound, always measured. The padding of the last
+  // block is never measured: its offset of b->c puts its bound at infinity.
   planes_.assign(blocks_ * kBoundRows * kLanes, 0.0f);
+  for (std::size_t f = m; f < blocks_ * kLanes; ++f)
+    planes_[(blocks_ - 1) * kBoundRows * kLanes + 12 * kLanes + f % kLanes] = -std::numeric_limits<float>::max();
   lower_.resize(blocks_ * kLanes);
+  least_.resize(blocks_);
   reach_ = 0;
   for (std::size_t f = 0; f < m; ++f) {
     const Vec3 b = faces[f].b - v, c = faces[f].c - v;  // relative to v, as the points will be
@@ -74,7 +81,7 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
   assignment_.resize(n);
   sq_.resize(n);
   bound_faces(v, faces);
-  float* lower = lower_.data();
+  float *lower = lower_.data(), *least = least_.data();
   // Single precision holds the bounds' squares only this far.
   const double boundable = 1e18;
   double sum = 0, nearest = std::numeric_limits<double>::infinity();
@@ -86,10 +93,12 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     // the plane, the distance outside its farthest side. Exact where p projects inside.
     const double extent = reach_ + pv.cwiseAbs().sum();  // >= |pv| + reach
     std::size_t first = 0;
-    if (extent < boundable)
-      first = lower_bounds(planes_.data(), blocks_, pv, m, lower);
-    else
+    if (extent < boundable) {
+      first = lower_bounds(planes_.data(), blocks_, pv, lower, least);
+    } else {
       std::fill(lower_.begin(), lower_.end(), 0.0f);
+      std::fill(least_.begin(), least_.end(), 0.0f);
+    }
     // The face of the least bound is measured first; a face whose bound exceeds the best
     // distance so far by more than the bound's rounding cannot be nearer, and any face as
     // near is measured: the result is the nearest face, ties to the smallest index,
@@ -101,10 +110,13 @@ double StarCosts::assign_points(const Vec3& v, const std::vector<NewFace>& faces
     double best = point_triangle_sq_distance(p, v, faces[first].b, faces[first].c);
     double limit = 1.02 * best + beyond;  // the bound beyond which a face cannot be as near
     std::size_t best_face = first;
-    for (std::size_t f = 0; f < m; ++f) {
-      if (f == first || lower[f] > limit) continue;
-      const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
-      if (d < best || (d == best && f < best_face)) best = d, best_face = f, limit = 1.02 * best + beyond;
+    for (std::size_t b = 0; b < blocks_; ++b) {
+      if (least[b] > limit) continue;  // no face of the block is tried
+      for (std::size_t f = b * kLanes; f < std::min(m, (b + 1) * kLanes); ++f) {
+        if (f == first || lower[f] > limit) continue;
+        const double d = point_triangle_sq_distance(p, v, faces[f].b, faces[f].c);
+        if (d < best || (d == best && f < best_face)) best = d, best_face = f, limit = 1.02 * best + beyond;
+      }
     }
     assignment_[i] = static_cast<int>(best_face);
     sq_[i] = best;

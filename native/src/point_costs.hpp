@@ -101,7 +101,8 @@ class StarCosts {
   std::vector<std::size_t> offsets_, cursor_;
   EmptyFaceFill fill_;
   std::vector<double> sq_;
-  std::vector<float> lower_;
+  std::vector<float> lower_;  ///< of each new face, then the padding of the last block
+  std::vector<float> least_;  ///< the least of lower_ in each block
   /// Per block of kLanes new faces, kBoundRows rows of kLanes entries (one per face) that
   /// bound their distances from below, relative to v: the normal, the outward in-plane normals
   /// of the sides v->b, b->c, c->v, the offset of b->c. A block is read into vector registers
