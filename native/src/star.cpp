@@ -53,13 +53,16 @@ void add_face(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0, Ve
 /// One circulation of each moving vertex's outgoing halfedges gives the star's faces (in
 /// the order of vf_range, which visits the faces of these halfedges), the border edges
 /// around the star, oriented along their loops, and the link vertices.
-void gather_around(const TriMesh& m, const LabeledFaces* labeled, VertexHandle v0, VertexHandle v1, Star& s) {
+void gather_around(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h, Star& s) {
+  const VertexHandle v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
   auto moves = [&](VertexHandle v) { return v == v0 || v == v1; };
+  // The faces around v1 already seen around v0: those incident to both, the edge's own.
+  const FaceHandle both[2] = {m.face_handle(h), m.opposite_face_handle(h)};
   EdgeStar& star = s.geometry;
   for (VertexHandle v : {v0, v1})
     for (auto he : m.voh_range(v)) {
       const FaceHandle f = m.face_handle(he);
-      if (f.is_valid() && !contains(s.faces, f)) {
+      if (f.is_valid() && (v == v0 || (f != both[0] && f != both[1]))) {
         s.faces.push_back(f);
         add_face(m, labeled, v0, v1, f, he, s);
       }
@@ -91,7 +94,7 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
   s.points.clear();
   s.geometry.v0 = position(m, v0);
   s.geometry.v1 = position(m, v1);
-  gather_around(m, labeled, v0, v1, s);
+  gather_around(m, labeled, h, s);
   if (labeled)
     for (FaceHandle f : s.faces)
       for (int p : labeled->points(f)) s.points.push_back(p);
