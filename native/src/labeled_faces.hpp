@@ -134,7 +134,7 @@ class LabeledFaces {
   const LabelRule& rule() const { return rule_; }
   int label(OpenMesh::FaceHandle f) const { return label_[f.idx()]; }
   int mislabeled(OpenMesh::FaceHandle f) const { return mislabeled_[f.idx()]; }
-  const double& sq_distance(int point) const { return sq_distance_[point]; }
+  double sq_distance(int point) const { return sq_distance_[point]; }
 
   /// After a collapse of the star `faces`: point_ids[i] goes to survivors[assignment[i]]
   /// at squared distance sq[i]; survivor k takes labels[k].

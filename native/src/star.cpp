@@ -100,9 +100,6 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
       for (int p : labeled->points(f)) s.points.push_back(p);
 }
 
-/// How many points ahead gather_points asks for a point's data.
-constexpr std::size_t kPrefetchAhead = 8;
-
 void gather_points(const LabeledFaces& labeled, const Star& star, const CostedPoints& sample, StarPoints& points) {
   const std::vector<Vec3>& cloud = labeled.cloud();
   const std::vector<int>& values = labeled.values();
@@ -114,14 +111,6 @@ void gather_points(const LabeledFaces& labeled, const Star& star, const CostedPo
   double sq = 0;
   std::size_t next_face = 0, face_end = 0;  // star.points holds the faces' points face after face
   for (std::size_t k = 0; k < n; ++k) {
-    // The ids scatter over the cloud: each point's reads are requested a few points ahead,
-    // so that they come from memory while the points before them are copied.
-    if (k + kPrefetchAhead < n) {
-      const int ahead = star.points[sample[k + kPrefetchAhead]];
-      __builtin_prefetch(&cloud[ahead]);
-      __builtin_prefetch(&values[ahead]);
-      __builtin_prefetch(&labeled.sq_distance(ahead));
-    }
     const std::size_t i = sample[k];
     while (i >= face_end) face_end += labeled.points(star.faces[next_face++]).size();
     const int id = star.points[i];
