@@ -224,7 +224,7 @@ sys.path[:0] = [{python!r}, {tests!r}]
 import semcollapse as sc
 from scenes import Scene, make_plane
 
-scene = make_plane(32, 128)
+scene = make_plane(32, 512)  # a collapse phase of seconds: the signal lands inside it
 told = []
 
 def report(fraction, phase):
