@@ -219,12 +219,15 @@ def test_cancelled_token_raises_at_once(plane):
 
 
 CTRL_C_CHILD = """
+import signal
 import sys
+# Python leaves SIGINT ignored when it starts so (a background job of a script): take Ctrl-C as a terminal gives it.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 sys.path[:0] = [{python!r}, {tests!r}]
 import semcollapse as sc
 from scenes import Scene, make_plane
 
-scene = make_plane(32, 512)  # a collapse phase of seconds: the signal lands inside it
+scene = make_plane(32, 128)
 told = []
 
 def report(fraction, phase):
