@@ -159,7 +159,8 @@ TEST(Placement, TheLabelPlanesOfADenseStarTrainOnTheCostedSample) {
   params.svm_max_error = 0;  // every fit counts as poor: the direct search runs too
   const std::vector<char> svm_points(dense.cloud.points.size(), 1);
   const Placement placement(dense.mesh, &dense.labeled, svm_points, params);
-  const Legality legality(dense.mesh, params, {});
+  const std::vector<char> unlocked;  // Legality keeps a reference to the locks
+  const Legality legality(dense.mesh, params, unlocked);
   const CollapseCost cost(dense.mesh, &dense.labeled, params);
   PlacementScratch scratch;
   CostScratch cost_scratch;
