@@ -14,6 +14,7 @@ class Legality {
  public:
   /// `locked` flags vertices by index (past its end: free).
   Legality(const TriMesh& mesh, const Params& params, const std::vector<char>& locked);
+  Legality(const TriMesh&, const Params&, std::vector<char>&&) = delete;  // it keeps a reference to `locked`
 
   bool locked(OpenMesh::VertexHandle v) const {
     return static_cast<std::size_t>(v.idx()) < locked_.size() && locked_[v.idx()];
