@@ -35,7 +35,7 @@ double CollapseCost::cost(const Vec3& x, const LeastSquares& ls, const Star& sta
   if (!labeled_) return cost;
   const StarState& before = s.before;
   StarState after = s.after.evaluate(x, star.new_faces, s.points, labeled_->rule());
-  if (!labeled_->feet().empty()) after.sq_distance = s.points.weight * feet_sq_distance(x, star, s.points, s.after);
+  if (labeled_->measures_feet()) after.sq_distance = s.points.weight * feet_sq_distance(x, star, s.points, s.after);
   s.mislabel_change = after.mislabeled - before.mislabeled;
   // C_g of the paper measures points to faces only: a vertex pushed off the
   // surface where no point lies (beyond a thin ear's rim) costs nothing and
@@ -75,7 +75,7 @@ double CollapseCost::feet_sq_distance(const Vec3& x, const Star& star, const Sta
 
 StarState CollapseCost::current(const Star& star, const StarPoints& points) const {
   StarState state;
-  state.sq_distance = points.weight * (labeled_->feet().empty() ? points.sq_distance : feet_sq_distance(star, points));
+  state.sq_distance = points.weight * (labeled_->measures_feet() ? feet_sq_distance(star, points) : points.sq_distance);
   int wrong = 0;  // as LabeledFaces::mislabeled counts them, on the costed points
   for (std::size_t k = 0; k < points.ids.size(); ++k)
     wrong += points.values[k] != labeled_->label(star.faces[points.faces[k]]);
