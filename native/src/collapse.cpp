@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <queue>
 
-#include <omp.h>
-
 #include "collapse_cost.hpp"
 #include "legality.hpp"
 #include "placement.hpp"
 #include "star.hpp"
 #include "stop_rule.hpp"
 #include "threads.hpp"
+#include "worker_pool.hpp"
 
 namespace semcollapse {
 
@@ -36,9 +35,9 @@ struct Scratch {
 };
 
 /// Points (the re-costs' edges times the points around the new vertex) from which the
-/// re-costs after a collapse run on the threads. Waking two threads took 6-26 us on the
-/// loaded 2-core machine, costing a point for one placement about 0.1 us: 5,000 points
-/// keep the wake-up under a tenth of what the second thread takes over (docs/speed.md).
+/// re-costs after a collapse run on the threads. Waking a sleeping worker takes some tens
+/// of microseconds, costing a point for one placement about 0.1 us: 5,000 points keep
+/// the wake-up under a tenth of what the second thread takes over (docs/speed.md).
 constexpr std::size_t kParallelRecostPoints = 5000;
 
 struct QueueEntry {
@@ -59,8 +58,8 @@ class CollapseLoop {
         legality_(mesh, params, locked),
         placement_(mesh, labeled_, svm_points, params),
         cost_(mesh, labeled_, params, &unsampled_),
-        threads_(thread_count(params.threads)),
-        scratch_(threads_) {
+        pool_(thread_count(params.threads)),
+        scratch_(pool_.threads()) {
     if (!labeled_) return;
     labeled_->label_all(m_, params);
     if (params.unsampled_surface) unsampled_.build(m_, labeled_->rule().density());
@@ -86,8 +85,8 @@ class CollapseLoop {
   UnsampledSurface unsampled_;  ///< read by cost_, merged by apply
   const Placement placement_;
   const CollapseCost cost_;
-  const int threads_;
-  std::vector<Scratch> scratch_;
+  WorkerPool pool_;
+  std::vector<Scratch> scratch_;  ///< one per thread of pool_
   std::vector<Candidate> candidates_;
   std::vector<std::uint32_t> version_;
   std::vector<char> dirty_;
@@ -177,7 +176,7 @@ void CollapseLoop::cost_around(VertexHandle kept) {
   for (auto u : m_.vv_range(kept)) touch(u);
   // Each star around holds about the points of the faces around the new vertex; waking
   // the threads pays only for many (kParallelRecostPoints).
-  const bool parallel = threads_ > 1 && affected_.size() > 1 &&
+  const bool parallel = pool_.threads() > 1 && affected_.size() > 1 &&
                         affected_.size() * points_around(kept) >= kParallelRecostPoints;
   evaluate_and_push(affected_, parallel);
 }
@@ -192,20 +191,12 @@ std::size_t CollapseLoop::points_around(VertexHandle v) const {
 void CollapseLoop::evaluate_and_push(const std::vector<int>& edges, bool parallel) {
   candidates_.resize(m_.n_edges());
   const int n = static_cast<int>(edges.size());
-  std::exception_ptr error;
   const int chunk = n > 256 ? 64 : 1;  // the handful of re-costs after a collapse: one edge at a time
-#pragma omp parallel for schedule(dynamic, chunk) num_threads(threads_) if (parallel)
-  for (int i = 0; i < n; ++i) {
-    if (progress_ && progress_->cancelled()) continue;  // drain quickly; check() throws below
-    try {
-      candidates_[edges[i]] = evaluate(m_.edge_handle(edges[i]), scratch_[omp_get_thread_num()]);
-    } catch (...) {
-#pragma omp critical
-      error = std::current_exception();
-    }
-    if (progress_ && i % 1024 == 1023 && omp_get_thread_num() == 0) progress_->set_fraction(double(i) / n);
-  }
-  if (error) std::rethrow_exception(error);
+  pool_.run(n, chunk, parallel, [&](int i, int thread) {
+    if (progress_ && progress_->cancelled()) return;  // drain quickly; check() throws below
+    candidates_[edges[i]] = evaluate(m_.edge_handle(edges[i]), scratch_[thread]);
+    if (progress_ && i % 1024 == 1023 && thread == 0) progress_->set_fraction(double(i) / n);
+  });
   if (progress_) progress_->check();
   for (int e : edges) {
     ++version_[e];
