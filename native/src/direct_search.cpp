@@ -100,6 +100,7 @@ class Search {
   Vec2 project(const Vec3& x) const { return {(x - origin_).dot(u_), (x - origin_).dot(w_)}; }
   Vec3 lift(const Vec2& v) const { return origin_ + v.x() * u_ + v.y() * w_; }
   double scale() const { return scale_; }
+  int evaluations() const { return evaluations_; }
 
   /// No new face (v, a, b) inverted or degenerate: v stands clearly to the left of every a -> b.
   bool viable(const Vec2& v) const {
@@ -111,6 +112,7 @@ class Search {
   /// Share of the membership that goes to faces whose (membership-weighted) majority
   /// label is not the point's own.
   double impurity(const Vec2& v) {
+    ++evaluations_;
     const std::size_t n_labels = distinct_.size();
     std::fill(weights_.begin(), weights_.end(), 0.0);
     const double width = kMembershipWidth * scale_;
@@ -221,6 +223,7 @@ class Search {
   std::vector<std::size_t> cell_start_;  // first point of each cell, and the end
   std::vector<int> distinct_;  // the labels present
   std::vector<double> weights_;  // membership per (new face, label)
+  int evaluations_ = 0;
 };
 
 struct Candidate {
@@ -241,6 +244,10 @@ bool find_start(const Search& search, const Vec2& e0, const Vec2& e1, Vec2& star
   return false;
 }
 
+// A move is taken only when it lowers the impurity, which is never negative: from a pure
+// placement the search cannot move, and stops.
+bool pure(const Candidate& c) { return c.impurity == 0; }
+
 // Takes `position` as the best candidate when it is viable and less impure.
 void try_move(Search& search, const Vec2& position, Candidate& best) {
   if (!search.viable(position)) return;
@@ -251,8 +258,8 @@ void try_move(Search& search, const Vec2& position, Candidate& best) {
 Candidate grid_search(Search& search, const Vec2& start) {
   Candidate best{start, search.impurity(start)};
   const double spacing = kGridSpacing * search.scale();
-  for (int i = -kGridHalfSize; i <= kGridHalfSize; ++i)
-    for (int j = -kGridHalfSize; j <= kGridHalfSize; ++j)
+  for (int i = -kGridHalfSize; i <= kGridHalfSize && !pure(best); ++i)
+    for (int j = -kGridHalfSize; j <= kGridHalfSize && !pure(best); ++j)
       if (i != 0 || j != 0) try_move(search, start + spacing * Vec2(i, j), best);
   return best;
 }
@@ -264,10 +271,10 @@ Candidate cross_search(Search& search, Candidate best) {
   const Vec2 directions[4] = {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)};
   // After a move, the direction back to the previous centre (to rounding), known to be worse.
   int came_from = -1;
-  for (int moves = 0; step >= final_step && moves < kMaxMoves; ++moves) {
+  for (int moves = 0; step >= final_step && moves < kMaxMoves && !pure(best); ++moves) {
     const Vec2 centre = best.position;
     int moved = -1;
-    for (int d = 0; d < 4; ++d) {
+    for (int d = 0; d < 4 && !pure(best); ++d) {
       if (d == came_from) continue;
       const double before = best.impurity;
       try_move(search, centre + step * directions[d], best);
@@ -311,6 +318,7 @@ DirectSearchResult direct_search(const DirectSearchProblem& problem) {
   result.found = true;
   result.best = search.lift(best.position);
   result.impurity = best.impurity;
+  result.evaluations = search.evaluations();
   result.planes[0] = {u, u.dot(result.best)};
   result.planes[1] = {w, w.dot(result.best)};
   return result;

@@ -23,13 +23,15 @@ struct DirectSearchResult {
   Vec3 best = Vec3::Zero();     ///< p*, in the tangent plane through the edge midpoint
   std::array<Plane, 2> planes;  ///< orthogonal planes meeting at d* (through p*, along the normal)
   double impurity = 0;          ///< continuous label mixing at p*
+  int evaluations = 0;          ///< impurities computed (the search's cost, each points x faces)
 };
 
 /// In the plane P through the edge midpoint normal to `normal`, the placement of the new
 /// vertex that minimises the label impurity of the new faces (a membership-weighted share
 /// of points in faces of another majority label), over placements that invert no face:
 /// a start along the edge, a coarse grid, then a cross-pattern search down to 1e-4 of the
-/// mean link edge length. Uses at most 1000 points (evenly thinned). Thread-safe.
+/// mean link edge length; a pure placement (impurity 0) ends the search, nothing improves
+/// on it. Uses at most 1000 points (evenly thinned). Thread-safe.
 DirectSearchResult direct_search(const DirectSearchProblem& problem);
 
 }  // namespace semcollapse

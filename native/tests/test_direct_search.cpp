@@ -102,6 +102,7 @@ TEST(DirectSearch, PureStarStaysAtTheMidpoint) {
   ASSERT_TRUE(result.found);
   EXPECT_EQ(result.impurity, 0);
   EXPECT_LT(result.best.norm(), 1e-12);
+  EXPECT_EQ(result.evaluations, 1);  // a pure start cannot be improved on: no grid, no cross
 }
 
 TEST(DirectSearch, NoViablePlacementIsNotFound) {
