@@ -57,7 +57,12 @@ constexpr double kMembershipWidth = 0.1;
 constexpr double kMinHeight = 1e-3;       // a new face lower than this over its link edge is degenerate
 constexpr double kGridSpacing = 1.0 / 3;  // coarse grid: 7 x 7 nodes covering +-1 scale
 constexpr int kGridHalfSize = 3;
-constexpr double kFinalStep = 1e-4;       // the cross-pattern search stops below this step
+// The cross-pattern search stops below a tenth of the membership width (the paper stops
+// at 1e-4). A step of the vertex changes each membership by at most step / width, and
+// the impurity's slope changes only where a ramp's edge meets a point, points that lie
+// a tenth of the scale apart or more: finer steps move p* by less than 1 % of an edge for
+// changes of the impurity no point resolves (docs/measurements.md, "Direct search").
+constexpr double kFinalStep = kMembershipWidth / 10;
 constexpr int kEdgeLevels = 7;            // start points tried along the edge: t = odd / 2^(level+1)
 constexpr int kMaxMoves = 1000;           // safety bound on the cross-pattern moves
 // Larger point sets are thinned to this many: the search costs points x faces x

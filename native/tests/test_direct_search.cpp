@@ -81,6 +81,17 @@ TEST(DirectSearch, FindsTheCornerOfThreeLabels) {
   expect_planes_meet_at_best(result, problem.normal);
 }
 
+TEST(DirectSearch, StopsAtATenthOfTheMembershipWidth) {
+  // The grid and five step sizes of the cross (a sixth of the scale down to 1/96) take 68
+  // evaluations here; going on to the paper's 1e-4 took 107 for p* = (0.3103, 0.1870), a
+  // change no finer than the points resolve.
+  const DirectSearchResult result = direct_search(corner_problem(0.04));
+  ASSERT_TRUE(result.found);
+  EXPECT_LT(result.evaluations, 80);
+  EXPECT_NEAR(result.best.x(), 0.3103, 0.005);
+  EXPECT_NEAR(result.best.y(), 0.1870, 0.005);
+}
+
 TEST(DirectSearch, FollowsARigidMotionOfTheStar) {
   const DirectSearchProblem flat = corner_problem(0.04);
   Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
