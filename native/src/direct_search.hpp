@@ -30,8 +30,9 @@ struct DirectSearchResult {
 /// vertex that minimises the label impurity of the new faces (a membership-weighted share
 /// of points in faces of another majority label), over placements that invert no face:
 /// a start along the edge, a coarse grid, then a cross-pattern search down to 1e-2 of the
-/// mean link edge length (a tenth of the membership ramp; the paper: 1e-4); a pure placement (impurity 0) ends the search, nothing improves
-/// on it. Uses at most 1000 points (evenly thinned). Thread-safe.
+/// mean link edge length (a tenth of the membership ramp; the paper: 1e-4); a pure
+/// placement (impurity 0) ends the search, nothing improves on it. Uses at most 1000
+/// points (evenly thinned). Thread-safe.
 DirectSearchResult direct_search(const DirectSearchProblem& problem);
 
 }  // namespace semcollapse
