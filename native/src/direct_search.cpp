@@ -100,7 +100,6 @@ class Search {
         link_distances_[f * xs_.size() + i] = side.signed_distance(xs_[i], ys_[i]);
     }
     depth_.resize(xs_.size());
-    near_.resize(xs_.size());
   }
 
   Vec2 project(const Vec3& x) const { return {(x - origin_).dot(u_), (x - origin_).dot(w_)}; }
@@ -145,17 +144,9 @@ class Search {
           const double d01 = d1 < d0 ? d1 : d0;  // the minimum, in a form that maps to minpd
           depth_[i] = d2 < d01 ? d2 : d01;
         }
-        // Then the points within the width of every side's line, listed without a branch:
-        // most points of the run lie beyond a side, and a branch on each would often
-        // be mispredicted.
-        std::size_t near = 0;
         for (std::size_t i = begin; i < end; ++i) {
-          near_[near] = i;
-          near += depth_[i] > -width;
-        }
-        for (std::size_t k = 0; k < near; ++k) {
-          const std::size_t i = near_[k];
           const double depth = depth_[i];
+          if (depth <= -width) continue;  // beyond a side's line by the width: beyond the face
           const Vec2 p(xs_[i], ys_[i]);
           if (p.x() < lo.x() || p.x() > hi.x() || p.y() < lo.y() || p.y() > hi.y()) continue;
           const double membership = depth >= 0 ? 1 : 1 - triangle_distance(p, v, a, b) / width;
@@ -232,7 +223,6 @@ class Search {
   std::vector<int> labels_;      // index into distinct_
   std::vector<double> link_distances_;  // per new face, each point's signed distance to its link side
   std::vector<double> depth_;           // the impurity's scratch: per point, its depth in one face
-  std::vector<std::size_t> near_;       // and the points of a run within the width of the face's lines
   Vec2 grid_lo_, cell_scale_;  // cells per unit along u and w
   int columns_ = 1, rows_ = 1;
   std::vector<std::size_t> cell_start_;  // first point of each cell, and the end
