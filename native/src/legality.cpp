@@ -71,9 +71,8 @@ bool Legality::placement_ok(const Vec3& v, const Star& s) const {
     normals[i] /= std::sqrt(len2);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j)  // faces sharing the spoke (v, c_i)
-      if (j != i && s.new_faces[j].b_id == s.new_faces[i].c_id && normals[i].dot(normals[j]) < cos_max_fold_)
-        return false;
+    const int j = s.new_faces[i].after;  // the face sharing the spoke (v, c_i)
+    if (j >= 0 && normals[i].dot(normals[j]) < cos_max_fold_) return false;
     const FaceHandle outside = s.outside[i];
     if (outside.is_valid()) {
       Vec3 c[3];

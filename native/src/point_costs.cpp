@@ -147,6 +147,16 @@ int StarCosts::label_faces(const Vec3& v, const std::vector<NewFace>& faces, con
   return mislabeled;
 }
 
+void link_spokes(std::vector<NewFace>& faces) {
+  for (NewFace& f : faces) f.before = f.after = -1;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (std::size_t g = 0; g < faces.size(); ++g)
+      if (g != f && faces[g].b_id == faces[f].c_id) {
+        faces[f].after = static_cast<int>(g);
+        faces[g].before = static_cast<int>(f);
+      }
+}
+
 double StarCosts::contour(const Vec3& v, const std::vector<NewFace>& faces) const {
   // Link edges against the outside faces, spokes between new faces.
   auto differ = [](int a, int b) { return a != kNoLabel && b != kNoLabel && a != b; };
@@ -155,9 +165,7 @@ double StarCosts::contour(const Vec3& v, const std::vector<NewFace>& faces) cons
     const NewFace& face = faces[f];
     if (differ(face_labels_[f], face.outside_label)) length += (face.c - face.b).norm();
     // Spoke (v, c) of face f is spoke (v, b) of the face that follows it.
-    for (std::size_t g = 0; g < faces.size(); ++g)
-      if (g != f && faces[g].b_id == face.c_id && differ(face_labels_[f], face_labels_[g]))
-        length += (face.c - v).norm();
+    if (face.after >= 0 && differ(face_labels_[f], face_labels_[face.after])) length += (face.c - v).norm();
   }
   return length;
 }
@@ -167,11 +175,8 @@ void StarCosts::fill_empty_faces(const Vec3& v, const std::vector<NewFace>& face
   fill_.run(face_labels_, [&](int f, LengthVote& vote) {
     const NewFace& face = faces[f];
     vote.add(face.outside_label, (face.c - face.b).norm());
-    for (std::size_t g = 0; g < faces.size(); ++g) {
-      if (static_cast<int>(g) == f) continue;
-      if (faces[g].c_id == face.b_id) vote.add(face_labels_[g], (face.b - v).norm());
-      if (faces[g].b_id == face.c_id) vote.add(face_labels_[g], (face.c - v).norm());
-    }
+    if (face.before >= 0) vote.add(face_labels_[face.before], (face.b - v).norm());
+    if (face.after >= 0) vote.add(face_labels_[face.after], (face.c - v).norm());
   });
 }
 

@@ -14,9 +14,15 @@ namespace semcollapse {
 /// A face (v, b, c) the collapse would create, v the new vertex.
 struct NewFace {
   Vec3 b, c;
-  int b_id = -1, c_id = -1;    ///< vertex ids of b and c, to find faces sharing a spoke (v, b)
+  int b_id = -1, c_id = -1;    ///< vertex ids of b and c
+  /// The new faces across the spokes (v, b) and (v, c), -1 on the star's border: the costs
+  /// and the legality ask for them several times a placement (link_spokes sets them).
+  int before = -1, after = -1;
   int outside_label = kNoLabel;  ///< label of the face across (b, c), kNoLabel on the border
 };
+
+/// Sets each face's `before` and `after`: the face whose c is its b, and the one whose b is its c.
+void link_spokes(std::vector<NewFace>& faces);
 
 /// The points of a star its placements are costed on. Costing a placement associates
 /// each point to the new faces, so on a tiny mesh under a dense cloud (a star of

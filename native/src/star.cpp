@@ -95,6 +95,7 @@ void gather_star(const TriMesh& m, const LabeledFaces* labeled, HalfedgeHandle h
   s.geometry.v0 = position(m, v0);
   s.geometry.v1 = position(m, v1);
   gather_around(m, labeled, h, s);
+  link_spokes(s.new_faces);
   if (labeled)
     for (FaceHandle f : s.faces)
       for (int p : labeled->points(f)) s.points.push_back(p);

@@ -24,6 +24,7 @@ std::vector<NewFace> closed_fan(const std::vector<Vec3>& link) {
     f.c_id = static_cast<int>((k + 1) % link.size());
     faces.push_back(f);
   }
+  link_spokes(faces);
   return faces;
 }
 

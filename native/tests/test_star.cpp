@@ -71,6 +71,18 @@ TEST(Star, GathersTheFacesAroundTheEdgeRotatedToAMovingCornerAndTheFacesTheColla
       ++next_new;
     }
     EXPECT_EQ(next_new, s.new_faces.size());
+    // The spokes: each new face's neighbours across (v, b) and (v, c), none on the star's border.
+    int open_spokes = 0;
+    for (std::size_t i = 0; i < s.new_faces.size(); ++i) {
+      const NewFace& f = s.new_faces[i];
+      for (std::size_t j = 0; j < s.new_faces.size(); ++j) {
+        if (j == i) continue;
+        EXPECT_EQ(s.new_faces[j].b_id == f.c_id, f.after == static_cast<int>(j));
+        EXPECT_EQ(s.new_faces[j].c_id == f.b_id, f.before == static_cast<int>(j));
+      }
+      open_spokes += (f.before < 0) + (f.after < 0);
+    }
+    if (s.geometry.border.empty()) EXPECT_EQ(open_spokes, 0);  // an inner star's new faces close a fan
     // The link: every neighbour of v0 or v1 but themselves, once.
     std::set<int> link;
     for (VertexHandle v : {v0, v1})
