@@ -43,6 +43,7 @@ class DensityModel {
   static constexpr double kPriorPoints = 10;
   static constexpr double kUniform = 1.5;      ///< density ratio within which a cloud is uniform
   static constexpr double kGatePoints = 200;   ///< points a band or column must expect to count there
+  static constexpr double kUnseen = 0.25;      ///< band density, relative to the mesh's, of an orientation the sampler misses
 
   DensityModel() = default;
   /// One density (points per unit area) everywhere: the paper's model.
@@ -54,6 +55,9 @@ class DensityModel {
   double mean() const { return mean_; }
   /// False: the paper's model, one density everywhere.
   bool fitted() const { return fitted_; }
+  /// Faces of this orientation get almost no points however large (walls in airborne
+  /// data): a fitted band below kUnseen times the mesh's density.
+  bool unseen(const Vec3& normal) const { return fitted_ && band_density_[band(normal)] < kUnseen * mean_; }
   /// The orientation band of a face of this (not necessarily unit) normal.
   static int band(const Vec3& normal);
 

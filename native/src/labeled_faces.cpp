@@ -43,6 +43,13 @@ bool LabelRule::significant_shortfall(std::size_t count, double expected) const 
   return p < kChance;
 }
 
+double LabelRule::fill_length(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q,
+                              bool relaxed) const {
+  const double length = (p - q).norm();
+  if (relaxed || !density_.unseen(area_normal(a, b, c))) return length;
+  return p.z() + q.z() >= 2 * (a.z() + b.z() + c.z()) / 3 ? length : -1;
+}
+
 int LabelRule::mislabeled(const int* labels, std::size_t count, int label) {
   int wrong = 0;
   for (std::size_t i = 0; i < count; ++i) wrong += labels[i] != label;
@@ -107,12 +114,16 @@ void LabeledFaces::label_all(const TriMesh& mesh, const Params& params) {
   }
   // Deleted faces stay kNoLabel but never vote: the fill only visits live faces' neighbours.
   EmptyFaceFill fill;
-  fill.run(label_, [&](int f, LengthVote& vote) {
+  fill.run(label_, [&](int f, LengthVote& vote, bool relaxed) {
     const OpenMesh::FaceHandle face(f);
     if (mesh.status(face).deleted()) return;
+    corners(face, c);
     for (auto he : mesh.fh_range(face)) {
       const OpenMesh::FaceHandle g = mesh.opposite_face_handle(he);
-      if (g.is_valid()) vote.add(label_[g.idx()], mesh.calc_edge_length(he));
+      if (!g.is_valid()) continue;
+      const double length = rule_.fill_length(c[0], c[1], c[2], to_eigen(mesh.point(mesh.from_vertex_handle(he))),
+                                              to_eigen(mesh.point(mesh.to_vertex_handle(he))), relaxed);
+      if (length >= 0) vote.add(label_[g.idx()], length);
     }
   });
 }

@@ -47,6 +47,12 @@ class LabelRule {
             double weight = 1) const;
   /// Points of a face of label `label` that do not carry it.
   static int mislabeled(const int* labels, std::size_t count, int label);
+  /// The length with which the neighbour across edge p-q of the empty face a, b, c votes for
+  /// its label (EmptyFaceFill), or -1 for no vote. A face the sampler does not see
+  /// (DensityModel::unseen: a wall in airborne data) is the side of what stands above it, a
+  /// building's wall of its roof rather than of the ground at its foot: only its edges not
+  /// below its centre vote, unless `relaxed`.
+  double fill_length(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q, bool relaxed) const;
   const DensityModel& density() const { return density_; }
 
  private:
@@ -72,27 +78,35 @@ class LengthVote {
 
 /// Gives each kNoLabel face the label sharing most edge length with it, in
 /// rounds, each from the labels known at its start (so the face order does not
-/// matter), through chains of such faces, until a round fills none.
+/// matter), through chains of such faces, until a round fills none. The votes
+/// are LabelRule::fill_length's; a round that fills none is tried once more
+/// relaxed, before the fill stops.
 class EmptyFaceFill {
  public:
-  /// `labels[f]` for faces 0..n-1; `vote(f, v)` adds to v the label of each of
-  /// face f's neighbours with the length they share.
+  /// `labels[f]` for faces 0..n-1; `vote(f, v, relaxed)` adds to v the label of each
+  /// of face f's neighbours with fill_length(..., relaxed) where that is not -1.
   template <class Vote>
   void run(std::vector<int>& labels, Vote&& vote) {
     waiting_.clear();
     for (std::size_t f = 0; f < labels.size(); ++f)
       if (labels[f] == kNoLabel) waiting_.push_back(static_cast<int>(f));
-    do {
+    for (bool relaxed = false;;) {
       filled_.clear();
       for (int f : waiting_) {
         vote_.clear();
-        vote(f, vote_);
+        vote(f, vote_, relaxed);
         if (!vote_.empty()) filled_.emplace_back(f, vote_.winner());
       }
       for (const auto& [f, label] : filled_) labels[f] = label;
       waiting_.erase(std::remove_if(waiting_.begin(), waiting_.end(), [&](int f) { return labels[f] != kNoLabel; }),
                      waiting_.end());
-    } while (!filled_.empty());
+      if (!filled_.empty())
+        relaxed = false;
+      else if (relaxed || waiting_.empty())
+        break;
+      else
+        relaxed = true;
+    }
   }
 
  private:

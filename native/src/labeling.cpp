@@ -42,17 +42,27 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   for (int f = 0; f < n; ++f)
     label[f] = rule.label(values[f].data(), values[f].size(), corner(f, 0), corner(f, 1), corner(f, 2));
 
-  // Shared edge length of each kNoLabel face with its neighbours.
-  std::vector<std::vector<std::pair<int, double>>> neighbours(n);
+  // The votes of each kNoLabel face's neighbours, as the fill takes them and relaxed.
+  struct Neighbour {
+    int face;
+    double length, relaxed_length;
+  };
+  std::vector<std::vector<Neighbour>> neighbours(n);
   for (const MeshEdge& edge : edge_faces(mesh.faces)) {
-    const double length = (mesh.vertices[edge.vertices[0]] - mesh.vertices[edge.vertices[1]]).norm();
-    for (int f : edge.faces)
-      if (label[f] == kNoLabel)
-        for (int g : edge.faces)
-          if (g != f) neighbours[f].emplace_back(g, length);
+    const Vec3 &p = mesh.vertices[edge.vertices[0]], &q = mesh.vertices[edge.vertices[1]];
+    for (int f : edge.faces) {
+      if (label[f] != kNoLabel) continue;
+      const double length = rule.fill_length(corner(f, 0), corner(f, 1), corner(f, 2), p, q, false);
+      const double relaxed = rule.fill_length(corner(f, 0), corner(f, 1), corner(f, 2), p, q, true);
+      for (int g : edge.faces)
+        if (g != f) neighbours[f].push_back({g, length, relaxed});
+    }
   }
-  EmptyFaceFill().run(label, [&](int f, LengthVote& vote) {
-    for (const auto& [g, length] : neighbours[f]) vote.add(label[g], length);
+  EmptyFaceFill().run(label, [&](int f, LengthVote& vote, bool relaxed) {
+    for (const Neighbour& g : neighbours[f]) {
+      const double length = relaxed ? g.relaxed_length : g.length;
+      if (length >= 0) vote.add(label[g.face], length);
+    }
   });
   for (int& l : label) l = l == kNoLabel || l == kUnknown ? options.unknown : distinct[l];
   return label;

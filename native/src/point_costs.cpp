@@ -13,7 +13,7 @@ StarState StarCosts::evaluate(const Vec3& v, const std::vector<NewFace>& faces, 
   StarState state;
   state.sq_distance = points.weight * assign_points(v, faces, points.positions);
   state.mislabeled = points.weight * label_faces(v, faces, points.values, points.weight, rule);
-  fill_empty_faces(v, faces);
+  fill_empty_faces(v, faces, rule);
   state.contour = contour(v, faces);
   return state;
 }
@@ -170,13 +170,17 @@ double StarCosts::contour(const Vec3& v, const std::vector<NewFace>& faces) cons
   return length;
 }
 
-void StarCosts::fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces) {
+void StarCosts::fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces, const LabelRule& rule) {
   // A new face's neighbours: the outside face across its link edge, the new faces across its spokes.
-  fill_.run(face_labels_, [&](int f, LengthVote& vote) {
+  fill_.run(face_labels_, [&](int f, LengthVote& vote, bool relaxed) {
     const NewFace& face = faces[f];
-    vote.add(face.outside_label, (face.c - face.b).norm());
-    if (face.before >= 0) vote.add(face_labels_[face.before], (face.b - v).norm());
-    if (face.after >= 0) vote.add(face_labels_[face.after], (face.c - v).norm());
+    auto add = [&](int label, const Vec3& p, const Vec3& q) {
+      const double length = rule.fill_length(v, face.b, face.c, p, q, relaxed);
+      if (length >= 0) vote.add(label, length);
+    };
+    add(face.outside_label, face.b, face.c);
+    if (face.before >= 0) add(face_labels_[face.before], v, face.b);
+    if (face.after >= 0) add(face_labels_[face.after], v, face.c);
   });
 }
 

@@ -99,7 +99,7 @@ class StarCosts {
   /// Each new face's label by the rule (face_labels_); returns C_s.
   int label_faces(const Vec3& v, const std::vector<NewFace>& faces, const std::vector<int>& values,
                   double weight, const LabelRule& rule);
-  void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces);
+  void fill_empty_faces(const Vec3& v, const std::vector<NewFace>& faces, const LabelRule& rule);
   /// C_c of the new faces.
   double contour(const Vec3& v, const std::vector<NewFace>& faces) const;
 

@@ -49,6 +49,37 @@ TEST(Density, AirborneWallsAreNotUnknownWithAutoButAreWithThePaper) {
   EXPECT_GT(paper_unknown, walls / 2);  // the mesh's density expects 3 points of each
 }
 
+TEST(Density, AirborneWallsTakeTheLabelOfTheRoofAboveThem) {
+  // Ten rows of wall faces between the ground (2) and the roof (6), none with a point: each
+  // row takes the label of the row above it, up to the roof's, not the ground's at its foot.
+  const QuadMesh q = block_scene();
+  const std::vector<int> count = sample(q, 1, airborne(8));
+  ASSERT_TRUE(fit(q, count, Occupancy::Auto).unseen(q.normal(static_cast<int>(q.mesh.faces.size()) - 1)));
+  const std::vector<int> automatic = labels(q, count, Occupancy::Auto);
+  int walls = 0;
+  for (int f = 0; f < static_cast<int>(count.size()); ++f)
+    if (is_wall(q, f)) {
+      ++walls;
+      EXPECT_EQ(automatic[f], 6) << "wall face " << f << " at height " << q.centre(f).z();
+    }
+  EXPECT_EQ(walls, 800);
+}
+
+TEST(Density, AWallWithNothingAboveItTakesTheLabelBeside) {
+  // A lone wall on the ground, its top edge the mesh's border: the fill relaxes to its
+  // other neighbours rather than leave it unknown.
+  QuadMesh q;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 20; ++j) q.quad(Vec3(i, j, 0), Vec3(1, 0, 0), Vec3(0, 1, 0));
+  for (int k = 0; k < 10; ++k)
+    for (int h = 0; h < 4; ++h) q.quad(Vec3(15 + k, 10, h), Vec3(0, 0, 1), Vec3(1, 0, 0));
+  const std::vector<int> count = sample(q, 1, airborne(8));
+  ASSERT_TRUE(fit(q, count, Occupancy::Auto).unseen(q.normal(static_cast<int>(q.mesh.faces.size()) - 1)));
+  const std::vector<int> automatic = labels(q, count, Occupancy::Auto);
+  for (int f = 0; f < static_cast<int>(count.size()); ++f)
+    if (is_wall(q, f)) EXPECT_EQ(automatic[f], 2) << "wall face " << f;
+}
+
 TEST(Density, AHoleInTheRoofsPointsIsUnknown) {
   const QuadMesh q = block_scene();
   // Nothing within 3 m of the roof's centre (20, 10), where 72 faces expect 8 points each.
