@@ -35,9 +35,9 @@ struct Scratch {
 };
 
 /// Points (the re-costs' edges times the points around the new vertex) from which the
-/// re-costs after a collapse run on the threads. Waking a sleeping worker takes some tens
-/// of microseconds, costing a point for one placement about 0.1 us: 5,000 points keep
-/// the wake-up under a tenth of what the second thread takes over (docs/speed.md).
+/// re-costs after a collapse run on the threads. A burst on WorkerPool's sleeping worker
+/// took 28-54 us, costing a point for one placement about 0.1 us: at 5,000 points the
+/// wake-up is a tenth to a fifth of what the second thread takes over (docs/speed.md).
 constexpr std::size_t kParallelRecostPoints = 5000;
 
 struct QueueEntry {

@@ -37,6 +37,10 @@ double DensityModel::expected(const Vec3& a, const Vec3& b, const Vec3& c) const
   return band_density_[band(normal)] * cell_factor_[cell((a + b + c) / 3)] * 0.5 * normal.norm();
 }
 
+bool DensityModel::unseen(const Vec3& a, const Vec3& b, const Vec3& c) const {
+  return fitted_ && band_density_[band(area_normal(a, b, c))] < kUnseen * mean_;
+}
+
 void DensityFit::add(const Vec3& a, const Vec3& b, const Vec3& c, std::size_t points) {
   const Vec3 normal = area_normal(a, b, c);
   const Vec3 centre = (a + b + c) / 3;

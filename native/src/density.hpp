@@ -55,9 +55,10 @@ class DensityModel {
   double mean() const { return mean_; }
   /// False: the paper's model, one density everywhere.
   bool fitted() const { return fitted_; }
-  /// Faces of this orientation get almost no points however large (walls in airborne
-  /// data): a fitted band below kUnseen times the mesh's density.
-  bool unseen(const Vec3& normal) const { return fitted_ && band_density_[band(normal)] < kUnseen * mean_; }
+  /// The triangle a, b, c has an orientation that gets almost no points however large
+  /// (walls in airborne data): a fitted band below kUnseen times the mesh's density.
+  /// Without a fitted model (every uniform cloud) it is never, and costs nothing.
+  bool unseen(const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// The orientation band of a face of this (not necessarily unit) normal.
   static int band(const Vec3& normal);
 

@@ -46,7 +46,7 @@ bool LabelRule::significant_shortfall(std::size_t count, double expected) const 
 double LabelRule::fill_length(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q,
                               bool relaxed) const {
   const double length = (p - q).norm();
-  if (relaxed || !density_.unseen(area_normal(a, b, c))) return length;
+  if (relaxed || !density_.unseen(a, b, c)) return length;
   return p.z() + q.z() >= 2 * (a.z() + b.z() + c.z()) / 3 ? length : -1;
 }
 

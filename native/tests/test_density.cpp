@@ -54,7 +54,8 @@ TEST(Density, AirborneWallsTakeTheLabelOfTheRoofAboveThem) {
   // row takes the label of the row above it, up to the roof's, not the ground's at its foot.
   const QuadMesh q = block_scene();
   const std::vector<int> count = sample(q, 1, airborne(8));
-  ASSERT_TRUE(fit(q, count, Occupancy::Auto).unseen(q.normal(static_cast<int>(q.mesh.faces.size()) - 1)));
+  const int last = static_cast<int>(q.mesh.faces.size()) - 1;  // a wall face
+  ASSERT_TRUE(fit(q, count, Occupancy::Auto).unseen(q.corner(last, 0), q.corner(last, 1), q.corner(last, 2)));
   const std::vector<int> automatic = labels(q, count, Occupancy::Auto);
   int walls = 0;
   for (int f = 0; f < static_cast<int>(count.size()); ++f)
@@ -74,7 +75,8 @@ TEST(Density, AWallWithNothingAboveItTakesTheLabelBeside) {
   for (int k = 0; k < 10; ++k)
     for (int h = 0; h < 4; ++h) q.quad(Vec3(15 + k, 10, h), Vec3(0, 0, 1), Vec3(1, 0, 0));
   const std::vector<int> count = sample(q, 1, airborne(8));
-  ASSERT_TRUE(fit(q, count, Occupancy::Auto).unseen(q.normal(static_cast<int>(q.mesh.faces.size()) - 1)));
+  const int last = static_cast<int>(q.mesh.faces.size()) - 1;  // a wall face
+  ASSERT_TRUE(fit(q, count, Occupancy::Auto).unseen(q.corner(last, 0), q.corner(last, 1), q.corner(last, 2)));
   const std::vector<int> automatic = labels(q, count, Occupancy::Auto);
   for (int f = 0; f < static_cast<int>(count.size()); ++f)
     if (is_wall(q, f)) EXPECT_EQ(automatic[f], 2) << "wall face " << f;
