@@ -42,7 +42,7 @@ def parse_args(argv):
     parser.add_argument("--ratio", type=float, help="target share of the faces")
     parser.add_argument("--max-cost", type=float, help="stop before a collapse costs more")
     parser.add_argument("--out", required=True, help="output: .glb, .blend or .ply")
-    parser.add_argument("--preset", help="a row of the paper's Table 1, e.g. without_point_cloud")
+    parser.add_argument("--preset", help="a row of the paper's Table 1 (e.g. without_point_cloud), or urban for cities in metres")
     parser.add_argument("--classes", default="asprs", help="asprs, sum, generic or a JSON class table")
     args = parser.parse_args(argv)
     if args.edges is None and args.ratio is None and args.max_cost is None:

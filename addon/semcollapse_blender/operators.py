@@ -119,7 +119,7 @@ class SEMCOLLAPSE_OT_cancel(bpy.types.Operator):
 
 
 class SEMCOLLAPSE_OT_load_preset(bpy.types.Operator):
-    """Set the method's parameters to a row of the paper's Table 1"""
+    """Set the method's parameters to a row of the paper's Table 1, or to the urban preset"""
 
     bl_idname = "semcollapse.load_preset"
     bl_label = "Load Preset"
@@ -127,8 +127,9 @@ class SEMCOLLAPSE_OT_load_preset(bpy.types.Operator):
 
     preset: bpy.props.EnumProperty(
         name="Preset",
-        items=[(name, name.replace("_", " ").capitalize(), f"Table 1 row '{name.replace('_', ' ')}'")
-               for name in sc.preset_names()])
+        items=[(name, name.replace("_", " ").capitalize(),
+                "Semantic weights a thousandth of the paper's, for cities in metres" if name == "urban"
+                else f"Table 1 row '{name.replace('_', ' ')}'") for name in sc.preset_names()])
 
     def execute(self, context):
         settings.store_params(context.scene.semcollapse, sc.Params.preset(self.preset))

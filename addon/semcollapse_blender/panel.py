@@ -101,7 +101,7 @@ class VIEW3D_PT_semcollapse_advanced(_SemanticTab, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         row = layout.row(align=True)
-        row.operator_menu_enum("semcollapse.load_preset", "preset", text="Table 1 Preset", icon='PRESET')
+        row.operator_menu_enum("semcollapse.load_preset", "preset", text="Preset", icon='PRESET')
         row.operator("semcollapse.reset_params", icon='LOOP_BACK')
         layout.use_property_split = True
         layout.use_property_decorate = False

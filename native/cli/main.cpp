@@ -340,7 +340,9 @@ void add_other_options(CLI::App& app, sc::ParamGroup group, SimplifyArgs& a) {
         ->option_text("NAME")->group(title);
   }
   if (group == sc::ParamGroup::Ablation)
-    app.add_option("--preset", a.preset, "start from a Table 1 row: " + preset_list() + "; other options override it")
+    app.add_option("--preset", a.preset, "start from a preset: " + preset_list() +
+                                           " (Table 1's rows; urban: beta and gamma / 1000, for cities in metres); other options "
+                                           "override it")
         ->option_text("NAME")->group(title);
 }
 

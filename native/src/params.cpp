@@ -17,6 +17,7 @@ const char* const kPresets[] = {"complete",
                                 "without_direct_search",
                                 "without_initial_division",
                                 "without_edge_points",
+                                "urban",
                                 nullptr};
 
 void require(bool ok, const std::string& what) {
@@ -111,6 +112,15 @@ Params preset(const std::string& name) {
   if (name == "without_direct_search") return p.direct_search = false, p;
   if (name == "without_initial_division") return p.initial_division = false, p;
   if (name == "without_edge_points") return p.edge_points = false, p;
+  if (name == "urban") {
+    // Not in the paper (README's departures; docs/results.md, generated cities). Its weights make one
+    // mislabeled point worth 100 m of contour and 0.5 m2 of squared distance: on a city in metres,
+    // with many labeled features and boundaries ragged at the point spacing, the labels then take
+    // the vertices the terrain needs. A thousandth of them still halves geometry-only's wrong points.
+    p.beta /= 1000;
+    p.gamma /= 1000;
+    return p;
+  }
   std::string known;
   for (const char* const* n = kPresets; *n; ++n) known += std::string(known.empty() ? "" : ", ") + *n;
   throw InputError("unknown preset '" + name + "' (known: " + known + ")");

@@ -38,8 +38,18 @@ TEST(Params, WithoutPointCloudPresetMatchesTable1) {
 TEST(Params, EveryPresetNameResolves) {
   int count = 0;
   for (const char* const* name = preset_names(); *name; ++name, ++count) EXPECT_NO_THROW(preset(*name));
-  EXPECT_EQ(count, 6);
+  EXPECT_EQ(count, 7);
   EXPECT_THROW(preset("nonsense"), InputError);
+}
+
+TEST(Params, UrbanPresetDividesTheSemanticWeightsOnly) {
+  const Params paper, urban = preset("urban");
+  EXPECT_DOUBLE_EQ(urban.beta, paper.beta / 1000);
+  EXPECT_DOUBLE_EQ(urban.gamma, paper.gamma / 1000);
+  EXPECT_EQ(urban.alpha, paper.alpha);
+  EXPECT_EQ(urban.delta, paper.delta);
+  EXPECT_EQ(urban.lambda6, paper.lambda6);
+  EXPECT_EQ(urban.label_support, paper.label_support);
 }
 
 TEST(Params, ValidationNamesTheBadValue) {

@@ -42,7 +42,7 @@ def _parser() -> argparse.ArgumentParser:
     where.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: one per core)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="run on the Dask cluster of this scheduler")
     tiles.add_argument("--tiles-dir", metavar="DIR", help="also write each final tile as its own PLY here")
-    tiles.add_argument("--preset", default="complete", help="parameters of a Table 1 row (default complete)")
+    tiles.add_argument("--preset", default="complete", help="parameters of a Table 1 row, or urban for cities in metres (default complete)")
     return parser
 
 

@@ -70,7 +70,8 @@ class Params(_core.Params):
 
     @classmethod
     def preset(cls, name: str) -> Params:
-        """The parameters of a row of the paper's Table 1 (see preset_names()); ValueError for another name."""
+        """The parameters of a row of the paper's Table 1, or "urban": its semantic weights (beta, gamma)
+        a thousandth of the paper's, for cities in metres (see preset_names()); ValueError for another name."""
         return cls(**_values(_core.preset(name)))
 
     def as_dict(self) -> dict[str, Any]:
@@ -91,5 +92,5 @@ class Params(_core.Params):
 
 
 def preset_names() -> list[str]:
-    """The names accepted by Params.preset(), in the order of the paper's Table 1."""
+    """The names accepted by Params.preset(): the paper's Table 1 rows in its order, then "urban"."""
     return _core.preset_names()

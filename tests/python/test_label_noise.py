@@ -80,3 +80,25 @@ def test_complete_method_halves_geometry_only_wrong_points_against_the_clean_lab
     m = sc.evaluate(city[0].vertices, city[0].faces, clean.points, clean.labels, complete.vertices, complete.faces,
                     complete.face_labels)
     assert m.non_manifold_edges == 0 and m.degenerate_faces == 0
+
+
+def test_urban_preset_spends_fewer_vertices_on_the_labels(city, request):
+    """With the paper's weights the labels take the terrain's vertices (about 1.9x geometry-only's
+    mean distance on the airborne city, 3.7x on the uniform one, whose walls hold labeled points);
+    the urban preset keeps the airborne city within the issue's 1.5x and still halves geometry-only's
+    wrong points against the noise-free labels."""
+    mesh, _, clean = city
+    urban = run(city, sc.Params.preset("urban"))
+    paper = run(city, sc.Params())
+    geometric = run(city, sc.Params.preset("without_point_cloud"))
+
+    def measured(result):
+        return sc.evaluate(mesh.vertices, mesh.faces, clean.points, clean.labels, result.vertices, result.faces,
+                           result.face_labels)
+
+    u, p, g = measured(urban), measured(paper), measured(geometric)
+    assert u.mean_distance <= 0.7 * p.mean_distance
+    if request.node.callspec.params["city"] == "airborne":
+        assert u.mean_distance <= 1.5 * g.mean_distance
+    assert u.wrong_point_percent <= 0.5 * g.wrong_point_percent
+    assert u.non_manifold_edges == 0 and u.degenerate_faces == 0

@@ -72,9 +72,13 @@ def test_validate_requires_a_stopping_criterion():
     sc.Params(target_ratio=0.5).validate()
 
 
-def test_presets_are_table_1():
+def test_presets_are_table_1_and_urban():
     assert sc.preset_names() == ["complete", "without_point_cloud", "without_segmentation_placement",
-                                 "without_direct_search", "without_initial_division", "without_edge_points"]
+                                 "without_direct_search", "without_initial_division", "without_edge_points", "urban"]
+    urban, paper = sc.Params.preset("urban"), sc.Params()
+    assert (urban.beta, urban.gamma) == (paper.beta / 1000, paper.gamma / 1000)
+    assert {k: v for k, v in urban.as_dict().items() if k not in ("beta", "gamma")} == \
+        {k: v for k, v in paper.as_dict().items() if k not in ("beta", "gamma")}
     assert sc.Params.preset("complete") == sc.Params()
     no_cloud = sc.Params.preset("without_point_cloud")
     assert isinstance(no_cloud, sc.Params)
