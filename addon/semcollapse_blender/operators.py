@@ -128,7 +128,7 @@ class SEMCOLLAPSE_OT_load_preset(bpy.types.Operator):
     preset: bpy.props.EnumProperty(
         name="Preset",
         items=[(name, name.replace("_", " ").capitalize(),
-                "Semantic weights a thousandth of the paper's, for cities in metres" if name == "urban"
+                "Semantic weights a thousandth of the paper's and the Poisson occupancy test, for cities in metres" if name == "urban"
                 else f"Table 1 row '{name.replace('_', ' ')}'") for name in sc.preset_names()])
 
     def execute(self, context):

@@ -341,7 +341,7 @@ void add_other_options(CLI::App& app, sc::ParamGroup group, SimplifyArgs& a) {
   }
   if (group == sc::ParamGroup::Ablation)
     app.add_option("--preset", a.preset, "start from a preset: " + preset_list() +
-                                           " (Table 1's rows; urban: beta and gamma / 1000, for cities in metres); other options "
+                                           " (Table 1's rows; urban: beta and gamma / 1000 and occupancy poisson, for cities in metres); other options "
                                            "override it")
         ->option_text("NAME")->group(title);
 }

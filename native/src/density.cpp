@@ -53,7 +53,9 @@ void DensityFit::add(const Vec3& a, const Vec3& b, const Vec3& c, std::size_t po
 
 DensityModel DensityFit::model(Occupancy occupancy) const {
   DensityModel model(area_ > 0 ? points_ / area_ : 0);
+  model.tests_chance_ = occupancy == Occupancy::Poisson;
   if (occupancy == Occupancy::Paper || !(model.mean_ > 0)) return model;
+  const DensityModel one_density = model;
   model.fitted_ = true;
 
   std::array<double, DensityModel::kBands> band_area{}, band_points{};
@@ -96,7 +98,7 @@ DensityModel DensityFit::model(Occupancy occupancy) const {
       all_uniform = all_uniform && uniform(model.band_density_[b] / model.mean_);
   for (std::size_t c = 0; c < expected.size(); ++c)
     if (expected[c] >= DensityModel::kGatePoints) all_uniform = all_uniform && uniform(model.cell_factor_[c]);
-  return all_uniform ? DensityModel(model.mean_) : model;
+  return all_uniform ? one_density : model;
 }
 
 }  // namespace semcollapse

@@ -23,7 +23,11 @@
 // holds, and a hole in a roof's points stays far below the density of roofs. On a
 // uniform sample every band and column has about the mesh's density: where all
 // of them (those expected to hold kGatePoints points or more) are within a factor
-// kUniform of it, Auto keeps the paper's model and rule.
+// kUniform of it, Auto keeps the paper's model and rule, and Poisson the paper's
+// model with the chance test of a shortfall: a face expecting 2 points holds none
+// once in 7, and the paper's rule calls it unknown (4 % of the faces of a uniform
+// city at 4 points per m2). Auto keeps the paper's rule there because the
+// Fandisk's row of Table 1 needs it (docs/results.md).
 #pragma once
 
 #include <array>
@@ -55,6 +59,10 @@ class DensityModel {
   double mean() const { return mean_; }
   /// False: the paper's model, one density everywhere.
   bool fitted() const { return fitted_; }
+  /// A face short of its expected count is unknown only where chance (Poisson) explains
+  /// the shortfall poorly: with a fitted model, or one density and Occupancy::Poisson.
+  /// Else where it expects a point at all (the paper's rule).
+  bool tests_chance() const { return fitted_ || tests_chance_; }
   /// The triangle a, b, c has an orientation that gets almost no points however large
   /// (walls in airborne data): a fitted band below kUnseen times the mesh's density.
   /// Without a fitted model (every uniform cloud) it is never, and costs nothing.
@@ -69,6 +77,7 @@ class DensityModel {
 
   double mean_ = 0;
   bool fitted_ = false;  ///< false: mean_ everywhere
+  bool tests_chance_ = false;
   std::array<double, kBands> band_density_{};
   double x0_ = 0, y0_ = 0, cell_size_ = 1;
   std::size_t columns_ = 1, rows_ = 1;

@@ -30,7 +30,7 @@ int LabelRule::label(const int* labels, std::size_t count, const Vec3& a, const 
 }
 
 bool LabelRule::significant_shortfall(std::size_t count, double expected) const {
-  if (!density_.fitted()) return expected >= 1;
+  if (!density_.tests_chance()) return expected >= 1;
   // P(X <= count) for X ~ Poisson(expected), its terms in logarithms (a large face
   // expects thousands of points). count < expected here, so the terms grow with i
   // and (count + 1) x the last bounds the sum: most calls stop at that bound.

@@ -27,7 +27,7 @@ int majority_label(const int* labels, std::size_t count);
 class LabelRule {
  public:
   /// A face falls short of its expected count by chance with less than this
-  /// probability (Poisson) before a fitted density model calls it unknown.
+  /// probability (Poisson) before the chance test (DensityModel::tests_chance) calls it unknown.
   static constexpr double kChance = 0.01;
 
   LabelRule() = default;
@@ -38,9 +38,9 @@ class LabelRule {
   /// The label of the face with corners a, b, c holding `count` points of these
   /// labels: their majority when it holds at least one and at least
   /// min_occupancy x its expected count. A face short of that is kUnknown when
-  /// the shortfall means something: with the paper's one density when it expects
-  /// at least one point, with a fitted model when so few points would come by
-  /// chance with probability < kChance. Else it takes its points' majority, or kNoLabel
+  /// the shortfall means something: by the paper's rule when it expects at least one
+  /// point, by the chance test when so few points would come by chance with
+  /// probability < kChance. Else it takes its points' majority, or kNoLabel
   /// (its neighbours decide) when it holds none. Each label stands for `weight` points
   /// (a sample of a star's points, CostedPoints) in the occupancy.
   int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c,

@@ -117,8 +117,10 @@ Params preset(const std::string& name) {
     // mislabeled point worth 100 m of contour and 0.5 m2 of squared distance: on a city in metres,
     // with many labeled features and boundaries ragged at the point spacing, the labels then take
     // the vertices the terrain needs. A thousandth of them still halves geometry-only's wrong points.
+    // A city's cloud holds a few points per m2: faces empty by chance are not unknown (density.hpp).
     p.beta /= 1000;
     p.gamma /= 1000;
+    p.occupancy = Occupancy::Poisson;
     return p;
   }
   std::string known;

@@ -42,7 +42,7 @@ TEST(Params, EveryPresetNameResolves) {
   EXPECT_THROW(preset("nonsense"), InputError);
 }
 
-TEST(Params, UrbanPresetDividesTheSemanticWeightsOnly) {
+TEST(Params, UrbanPresetDividesTheSemanticWeightsAndTestsShortfallsAgainstChance) {
   const Params paper, urban = preset("urban");
   EXPECT_DOUBLE_EQ(urban.beta, paper.beta / 1000);
   EXPECT_DOUBLE_EQ(urban.gamma, paper.gamma / 1000);
@@ -50,6 +50,7 @@ TEST(Params, UrbanPresetDividesTheSemanticWeightsOnly) {
   EXPECT_EQ(urban.delta, paper.delta);
   EXPECT_EQ(urban.lambda6, paper.lambda6);
   EXPECT_EQ(urban.label_support, paper.label_support);
+  EXPECT_EQ(urban.occupancy, Occupancy::Poisson);
 }
 
 TEST(Params, ValidationNamesTheBadValue) {

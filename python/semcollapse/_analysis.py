@@ -51,7 +51,9 @@ def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, occupanc
     (paper, section 7). Ties go to the smallest label. occupancy (as Params.occupancy):
     "paper", one density for the mesh, a face expecting at least one point is judged;
     "auto", densities by face orientation fitted on these faces and points, a face
-    judged only where so few points would rarely come by chance.
+    judged only where so few points would rarely come by chance (on a uniform cloud,
+    which fits one density, the paper's rule); "poisson", as auto, and the chance test
+    on uniform clouds too.
     """
     vertices = _arrays.coordinates("vertices", vertices)
     faces = _arrays.faces("faces", faces, len(vertices))

@@ -10,7 +10,7 @@ __version__: str
 _Float = npt.NDArray[np.float64]
 _Int = npt.NDArray[np.int32]
 _Boundaries = Literal["label", "instance", "both"]
-_Occupancy = Literal["paper", "auto"]
+_Occupancy = Literal["paper", "auto", "poisson"]
 
 class Cancelled(Exception): ...
 

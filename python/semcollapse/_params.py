@@ -39,7 +39,7 @@ class Params(_core.Params):
         Params(lambda6=0, lambda7=0)        # "without segmentation placement"
         Params.preset("without_point_cloud")
 
-    ``boundaries`` is "label", "instance" or "both"; ``occupancy`` "auto" or "paper"
+    ``boundaries`` is "label", "instance" or "both"; ``occupancy`` "auto", "paper" or "poisson"
     (see Params.table() for every such field's choices). An unknown keyword or a value
     of the wrong type is a TypeError here; an out-of-range value is a ValueError
     from validate(), which simplify() calls (it also requires a stopping criterion:
@@ -71,7 +71,8 @@ class Params(_core.Params):
     @classmethod
     def preset(cls, name: str) -> Params:
         """The parameters of a row of the paper's Table 1, or "urban": its semantic weights (beta, gamma)
-        a thousandth of the paper's, for cities in metres (see preset_names()); ValueError for another name."""
+        a thousandth of the paper's and occupancy "poisson", for cities in metres (see preset_names());
+        ValueError for another name."""
         return cls(**_values(_core.preset(name)))
 
     def as_dict(self) -> dict[str, Any]:

@@ -1,5 +1,6 @@
 """The occupancy rule on airborne-sampled data (examples/sampling.py): walls seen edge-on
-are not unknown with occupancy="auto", as they are with the paper's one density."""
+are not unknown with occupancy="auto", as they are with the paper's one density; and on
+uniform clouds, faces empty by chance are not unknown with occupancy="poisson"."""
 
 import sys
 from pathlib import Path
@@ -15,10 +16,11 @@ import sampling  # noqa: E402
 GROUND, BUILDING = 2, 6
 
 
-def block_city(size=60, block=(20.0, 40.0), height=10.0):
-    """A 2.5-D grid mesh, 1 m cells, of a size x size m ground with a flat-roofed block over
+def block_city(size=60, block=(20.0, 40.0), height=10.0, cell=1.0):
+    """A 2.5-D grid mesh, cells of `cell` m, of a size x size m ground with a flat-roofed block over
     block[0] <= x, y < block[1]: its walls are the steep faces of the cells on its rim."""
-    ticks = np.arange(size + 1, dtype=float)
+    ticks = np.arange(0, size + cell / 2, cell)
+    size = len(ticks) - 1
     x, y = np.meshgrid(ticks, ticks, indexing="xy")
     inside = (x > block[0]) & (x < block[1]) & (y > block[0]) & (y < block[1])
     vertices = np.column_stack([x.ravel(), y.ravel(), np.where(inside, height, 0.0).ravel()])
@@ -93,3 +95,33 @@ def test_a_hole_in_a_roofs_points_is_unknown():
 def test_label_faces_refuses_an_unknown_occupancy(plane):
     with pytest.raises(ValueError, match="occupancy"):
         sc.label_faces(plane.vertices, plane.faces, plane.points, plane.labels, occupancy="local")
+
+
+def uniform_ground(density, cell, hole=None):
+    """Flat ground (block_city without its block) sampled area-uniformly, none within the square
+    hole = (x0, x1, y0, y1) if given; and each face's centre."""
+    vertices, faces = block_city(height=0.0, cell=cell)
+    points = sampling.sample_uniform(np.random.default_rng(11), vertices, faces, int(density * 60 * 60))
+    if hole is not None:
+        x0, x1, y0, y1 = hole
+        points = points[~((points[:, 0] > x0) & (points[:, 0] < x1) & (points[:, 1] > y0) & (points[:, 1] < y1))]
+    return vertices, faces, points, np.full(len(points), GROUND, np.int32), vertices[faces].mean(axis=1)
+
+
+def test_poisson_occupancy_calls_no_face_unknown_for_its_chance_gaps():
+    """4 points per m2 on faces of 0.5 m2: each expects 2 and holds none once in 7, which the
+    paper's rule (auto's on a uniform cloud) calls unknown; poisson lets its neighbours label it."""
+    vertices, faces, points, labels, _ = uniform_ground(4, cell=1.0)
+    auto = sc.label_faces(vertices, faces, points, labels)
+    poisson = sc.label_faces(vertices, faces, points, labels, occupancy="poisson")
+    assert 0.08 < np.mean(auto == -1) < 0.2
+    assert np.all(poisson == GROUND)
+
+
+def test_poisson_occupancy_still_calls_a_hole_unknown():
+    """A 6 m x 6 m hole in the points under faces of 2 m2 (8 points expected on each)."""
+    vertices, faces, points, labels, centre = uniform_ground(4, cell=2.0, hole=(27, 33, 27, 33))
+    poisson = sc.label_faces(vertices, faces, points, labels, occupancy="poisson")
+    in_hole = (np.abs(centre[:, 0] - 30) < 2) & (np.abs(centre[:, 1] - 30) < 2)
+    assert in_hole.sum() == 8 and np.all(poisson[in_hole] == -1)
+    assert np.mean(poisson[~in_hole] == -1) < 0.01

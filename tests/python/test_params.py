@@ -76,9 +76,10 @@ def test_presets_are_table_1_and_urban():
     assert sc.preset_names() == ["complete", "without_point_cloud", "without_segmentation_placement",
                                  "without_direct_search", "without_initial_division", "without_edge_points", "urban"]
     urban, paper = sc.Params.preset("urban"), sc.Params()
-    assert (urban.beta, urban.gamma) == (paper.beta / 1000, paper.gamma / 1000)
-    assert {k: v for k, v in urban.as_dict().items() if k not in ("beta", "gamma")} == \
-        {k: v for k, v in paper.as_dict().items() if k not in ("beta", "gamma")}
+    assert (urban.beta, urban.gamma, urban.occupancy) == (paper.beta / 1000, paper.gamma / 1000, "poisson")
+    changed = ("beta", "gamma", "occupancy")
+    assert {k: v for k, v in urban.as_dict().items() if k not in changed} == \
+        {k: v for k, v in paper.as_dict().items() if k not in changed}
     assert sc.Params.preset("complete") == sc.Params()
     no_cloud = sc.Params.preset("without_point_cloud")
     assert isinstance(no_cloud, sc.Params)

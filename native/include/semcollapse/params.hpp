@@ -15,8 +15,9 @@ namespace semcollapse {
 enum class Boundaries { Label, Instance, Both };
 /// How the labeling rule finds the points a face is expected to hold (section 7):
 /// Paper, one density for the whole mesh; Auto, densities fitted to the input by
-/// face orientation (see src/density.hpp).
-enum class Occupancy { Paper, Auto };
+/// face orientation (see src/density.hpp); Poisson, as Auto, and a face falls short
+/// only where chance explains it poorly on uniform clouds too.
+enum class Occupancy { Paper, Auto, Poisson };
 
 /// The names of an enum parameter's values, in declaration order: names[i] names value i.
 template <class E>
@@ -27,7 +28,7 @@ struct EnumNames<Boundaries> {
 };
 template <>
 struct EnumNames<Occupancy> {
-  static constexpr std::array<const char*, 2> names{"paper", "auto"};
+  static constexpr std::array<const char*, 3> names{"paper", "auto", "poisson"};
 };
 
 template <class E>
