@@ -113,10 +113,11 @@ Params preset(const std::string& name) {
   if (name == "without_initial_division") return p.initial_division = false, p;
   if (name == "without_edge_points") return p.edge_points = false, p;
   if (name == "urban") {
-    // Not in the paper (README's departures; docs/results.md, generated cities). Its weights make one
+    // Not in the paper (README, "Cities"; docs/results.md, the urban preset). Its weights make one
     // mislabeled point worth 100 m of contour and 0.5 m2 of squared distance: on a city in metres,
     // with many labeled features and boundaries ragged at the point spacing, the labels then take
-    // the vertices the terrain needs. A thousandth of them still halves geometry-only's wrong points.
+    // the vertices the terrain needs. With a thousandth of them the generated cities still have a
+    // fifth or less of geometry-only's wrong points.
     // A city's cloud holds a few points per m2: faces empty by chance are not unknown (density.hpp).
     p.beta /= 1000;
     p.gamma /= 1000;
