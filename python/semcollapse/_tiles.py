@@ -23,7 +23,7 @@ import numpy.typing as npt
 
 from . import _arrays
 from ._analysis import Metrics, evaluate
-from ._arrays import FloatArray, IntArray
+from ._arrays import FloatArray, IntArray, ShareArray
 from ._classes import ClassTable
 from ._io import PathLike, write_mesh
 from ._mapped import MappedMesh, MappedPoints, map_mesh, map_points
@@ -70,6 +70,12 @@ class TiledResult(Record):
     faces: IntArray
     face_labels: IntArray
     face_instances: IntArray | None
+    face_label_share: ShareArray
+    """(M,) float32 share of each face's points that carry its label, as Result has it, from the
+    tile that made the face: its points are those of the tile and its halo nearest to it (a
+    point near a cut is seen by both tiles); 0 for an unknown face, NaN for a face without points."""
+    face_point_counts: IntArray
+    """(M,) int32 points nearest to each face in the tile that made it (0: no points)."""
     tiles: tuple[TileStats, ...]
     input_faces: int
     input_points: int
@@ -275,11 +281,13 @@ def _run_tile(job: dict[str, Any]) -> dict[str, Any]:
         result = simplify(job["vertices"], job["faces"], job["points"], job["labels"], instances=job["instances"],
                           locked=locked, params=params)
         vertices, faces, labels, instances = result.vertices, result.faces, result.face_labels, result.face_instances
+        shares, counts = result.face_label_share, result.face_point_counts
         stop_reason = result.stats.stop_reason
     else:  # no point to guide the method: the tile stays as it is, unlabeled
         vertices, faces = job["vertices"], job["faces"]
         labels = np.full(len(faces), params.unknown_label, np.int32)
         instances = None if job["instances"] is None else labels.copy()
+        shares, counts = np.full(len(faces), np.nan, np.float32), np.zeros(len(faces), np.int32)
         stop_reason = "no points"
     # The source id of every locked vertex, found by its bit-exact coordinates: the weld's key.
     by_position = {row.tobytes(): vertex for row, vertex in zip(job["vertices"][locked], job["vertex_ids"][locked])}
@@ -297,7 +305,8 @@ def _run_tile(job: dict[str, Any]) -> dict[str, Any]:
                       points=len(job["points"]), locked_vertices=int(locked.sum()), ring_locked=job["ring"],
                       result_faces=int(own.sum()), seconds=time.perf_counter() - start, stop_reason=stop_reason)
     return {"vertices": vertices[used], "faces": local.reshape(-1, 3).astype(np.int32), "labels": labels[own],
-            "instances": None if instances is None else instances[own], "source": source[used], "stats": stats}
+            "instances": None if instances is None else instances[own], "label_share": shares[own],
+            "point_counts": counts[own], "source": source[used], "stats": stats}
 
 
 # ---------------------------------------------------------------- the weld
@@ -309,6 +318,9 @@ class _Welded:
     faces: IntArray
     labels: IntArray
     instances: IntArray | None
+    label_share: ShareArray
+    point_counts: IntArray
+    """Both per face, as the tile that made the face gave them (TiledResult)."""
 
 
 def _weld(tiles: list[dict[str, Any]]) -> _Welded:
@@ -326,7 +338,9 @@ def _weld(tiles: list[dict[str, Any]]) -> _Welded:
     with_instances = all(tile["instances"] is not None for tile in tiles)
     return _Welded(vertices=vertices, faces=faces.astype(np.int32),
                    labels=np.concatenate([tile["labels"] for tile in tiles]),
-                   instances=np.concatenate([tile["instances"] for tile in tiles]) if with_instances else None)
+                   instances=np.concatenate([tile["instances"] for tile in tiles]) if with_instances else None,
+                   label_share=np.concatenate([tile["label_share"] for tile in tiles]),
+                   point_counts=np.concatenate([tile["point_counts"] for tile in tiles]))
 
 
 # ---------------------------------------------------------------- running
@@ -490,11 +504,13 @@ def _clashing_tiles(mesh: _Welded, tiles: list[dict[str, Any]], tasks: int) -> l
 
 
 def _kept(mesh: _Welded, cells: npt.NDArray[np.int64], tasks: int) -> dict[str, Any]:
-    """The faces pass 2 leaves as they are, as a tile of the weld (each vertex is its own source)."""
+    """The faces pass 2 leaves as they are, as a tile of the weld (each vertex is its own source),
+    with the labels and confidence pass 1 gave them."""
     keep = cells >= tasks
     used, faces = np.unique(mesh.faces[keep], return_inverse=True)
     return {"vertices": mesh.vertices[used], "faces": faces.reshape(-1, 3), "labels": mesh.labels[keep],
-            "instances": None if mesh.instances is None else mesh.instances[keep], "source": used}
+            "instances": None if mesh.instances is None else mesh.instances[keep],
+            "label_share": mesh.label_share[keep], "point_counts": mesh.point_counts[keep], "source": used}
 
 
 def _bounds(vertices: npt.NDArray[Any]) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
@@ -648,9 +664,10 @@ def simplify_tiled(mesh_path: PathLike, points_path: PathLike, out_path: PathLik
     if tiles_dir is not None:
         _write_tiles(os.fspath(tiles_dir), final, first_grid, classes, double)
     write_mesh(os.fspath(out_path), final.vertices, final.faces, final.labels, final.instances, classes=classes,
-               double_precision=double)
+               double_precision=double, face_label_share=final.label_share, face_point_counts=final.point_counts)
     return TiledResult(vertices=final.vertices, faces=final.faces, face_labels=final.labels,
-                       face_instances=final.instances, tiles=tuple(stats), input_faces=len(mesh.faces),
+                       face_instances=final.instances, face_label_share=final.label_share,
+                       face_point_counts=final.point_counts, tiles=tuple(stats), input_faces=len(mesh.faces),
                        input_points=points.count, seconds=seconds, metrics=evaluation)
 
 
@@ -665,4 +682,5 @@ def _write_tiles(folder: str, mesh: _Welded, grid: _Grid, classes: ClassTable | 
         row, column = divmod(cell, grid.columns)
         write_mesh(os.path.join(folder, f"tile_{column}_{row}.ply"), mesh.vertices[used], faces.reshape(-1, 3),
                    mesh.labels[members], None if mesh.instances is None else mesh.instances[members],
-                   classes=classes, double_precision=double)
+                   classes=classes, double_precision=double, face_label_share=mesh.label_share[members],
+                   face_point_counts=mesh.point_counts[members])

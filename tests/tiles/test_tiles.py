@@ -26,6 +26,44 @@ def assert_same(a: sc.TiledResult, b: sc.TiledResult) -> None:
     assert np.array_equal(a.faces, b.faces)
     assert np.array_equal(a.face_labels, b.face_labels)
     assert np.array_equal(a.face_instances, b.face_instances)
+    assert np.array_equal(a.face_label_share, b.face_label_share, equal_nan=True)
+    assert np.array_equal(a.face_point_counts, b.face_point_counts)
+
+
+def squared_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """(n, m) squared distance of each point to each triangle (a, b, c: (m, 3) corners): the plane's
+    distance where the point projects inside the triangle, else the nearest of its three edges'."""
+    normal = np.cross(b - a, c - a)
+    normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+    offset = points[:, None] - a
+    height = (offset * normal).sum(-1)
+    foot = offset - height[..., None] * normal
+    inside = np.ones(height.shape, bool)
+    for start, end in ((a, b), (b, c), (c, a)):  # the foot lies on the inner side of every edge
+        inside &= (np.cross(end - start, foot + a - start) * normal).sum(-1) >= 0
+    edge = np.full(height.shape, np.inf)
+    for start, end in ((a, b), (b, c), (c, a)):
+        along, rel = end - start, points[:, None] - start
+        t = np.clip((rel * along).sum(-1) / (along * along).sum(-1), 0, 1)
+        edge = np.minimum(edge, ((rel - t[..., None] * along) ** 2).sum(-1))
+    return np.where(inside, height ** 2, edge)
+
+
+def nearest_faces(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray,
+                  chunk: int = 256) -> tuple[np.ndarray, np.ndarray]:
+    """The face nearest to each point, by brute force, and which faces tie with another for a point
+    (a point nearest to an edge or a corner: which face takes it is the association's choice)."""
+    origin = vertices.min(axis=0)  # distances of coordinates near the origin keep their precision
+    a, b, c = (vertices[faces[:, k]] - origin for k in range(3))
+    nearest = np.empty(len(points), np.int64)
+    tied = np.zeros(len(faces), bool)
+    for start in range(0, len(points), chunk):
+        distances = squared_distances(points[start:start + chunk] - origin, a, b, c)
+        nearest[start:start + chunk] = distances.argmin(axis=1)
+        # Ties are equal to rounding (below 1e-15 m2 on the test city), other gaps above 1e-9 m2.
+        near = distances <= distances.min(axis=1, keepdims=True) + 1e-12
+        tied |= near[near.sum(axis=1) > 1].any(axis=0)
+    return nearest, tied
 
 
 # ------------------------------------------------------------------ readers
@@ -80,13 +118,17 @@ def tile_with_edge(shift):
     """A tile of two faces on both sides of the edge between shared vertices 10 and 11."""
     vertices = np.array([[0, 0, 0], [1, 0, 0], [0.5, 1 + shift, 0], [0.5, -1 - shift, 0]], float)
     return {"vertices": vertices, "faces": np.array([[0, 1, 2], [1, 0, 3]]), "labels": np.zeros(2, np.int32),
-            "instances": None, "source": np.array([10, 11, -1, -1])}
+            "instances": None, "label_share": np.array([1.0, np.nan], np.float32),
+            "point_counts": np.array([3 + shift, 0], np.int32), "source": np.array([10, 11, -1, -1])}
 
 
 def test_weld_joins_shared_vertices_and_finds_tiles_whose_edges_clash():
     tiles = [tile_with_edge(0), tile_with_edge(1)]
     welded = _weld(tiles)
     assert len(welded.vertices) == 6 and len(welded.faces) == 4  # 10 and 11 once each
+    # The confidence follows the faces, tile by tile.
+    assert np.array_equal(welded.point_counts, [3, 0, 4, 0])
+    assert np.array_equal(welded.label_share, [1, np.nan, 1, np.nan], equal_nan=True)
     assert _clashing_tiles(welded, tiles, 2) == [1]   # the edge 10-11 has four faces: one tile runs again
     assert _clashing_tiles(welded, tiles, 1) == [0]   # tile 1 is kept as it is: tile 0 runs again
     single = _weld(tiles[:1])
@@ -114,6 +156,37 @@ def test_tiled_result_is_one_seamless_manifold_mesh(local_run, local_out, city):
     # The file holds the same mesh.
     written = sc.read_mesh(local_out)
     assert np.array_equal(written.faces, result.faces) and np.array_equal(written.vertices, result.vertices)
+
+
+def test_tiled_confidence_is_that_of_the_whole_cloud(local_run, local_out, city):
+    cloud = sc.read_points(city[1])
+    result = local_run
+    shares, counts = result.face_label_share, result.face_point_counts
+    assert shares.dtype == np.float32 and shares.shape == (len(result.faces),)
+    assert counts.dtype == np.int32 and counts.shape == (len(result.faces),)
+    assert np.array_equal(np.isnan(shares), counts == 0)
+    held = counts > 0
+    assert np.all((shares[held] >= 0) & (shares[held] <= 1))
+    # Each face's points are those its tile (with its halo) put nearest to it. The faces pass 2
+    # leaves keep pass 1's counts, computed beside the band faces pass 2 then simplifies again:
+    # a point at a band's edge can count for a kept face and for a band face (or for neither).
+    # Measured: 13,073 for 12,800 points (+2.1 %), the excess on faces 2-6 m from a pass-1 cut
+    # (the bands are 3 m wide).
+    assert len(cloud.points) <= counts.sum() <= 1.04 * len(cloud.points)
+    # Against each face's nearest points among all the points, on the welded mesh (the faces a
+    # point is equally near to left out: 96 of 1,402): measured, the counts of 97.6 % of the other
+    # faces agree (the rest at the bands' edges), the shares of 98.7 %.
+    nearest, tied = nearest_faces(result.vertices, result.faces, cloud.points)
+    whole = np.bincount(nearest, minlength=len(result.faces))
+    agreeing = np.bincount(nearest, weights=cloud.labels == result.face_labels[nearest], minlength=len(result.faces))
+    with np.errstate(invalid="ignore"):
+        whole_shares = (agreeing / whole).astype(np.float32)
+    assert np.mean((whole == counts)[~tied]) >= 0.95
+    assert np.mean(np.isclose(whole_shares, shares, atol=1e-6, equal_nan=True)[~tied]) >= 0.97
+    # The file holds them too.
+    written = sc.read_mesh(local_out)
+    assert np.array_equal(written.face_point_counts, counts)
+    assert np.array_equal(written.face_label_share, shares, equal_nan=True)
 
 
 # ------------------------------------------------------------------ Dask clusters

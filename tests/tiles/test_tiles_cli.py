@@ -37,6 +37,9 @@ def test_command_writes_the_local_result_and_its_tiles(city, local_run, tmp_path
     assert np.array_equal(written.faces, local_run.faces) and np.array_equal(written.face_labels, local_run.face_labels)
     pieces = [sc.read_mesh(path) for path in sorted(folder.glob("tile_*.ply"))]
     assert len(pieces) == 9 and sum(len(piece.faces) for piece in pieces) == len(local_run.faces)
+    assert np.array_equal(written.face_point_counts, local_run.face_point_counts)
+    assert sum(piece.face_point_counts.sum() for piece in pieces) == local_run.face_point_counts.sum()
+    assert all(np.array_equal(np.isnan(piece.face_label_share), piece.face_point_counts == 0) for piece in pieces)
 
 
 @pytest.mark.parametrize("case", ["missing mesh", "ascii mesh", "bad ratio", "no output folder"])
