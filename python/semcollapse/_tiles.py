@@ -71,11 +71,13 @@ class TiledResult(Record):
     face_labels: IntArray
     face_instances: IntArray | None
     face_label_share: ShareArray
-    """(M,) float32 share of each face's points that carry its label, as Result has it, from the
-    tile that made the face: its points are those of the tile and its halo nearest to it (a
-    point near a cut is seen by both tiles); 0 for an unknown face, NaN for a face without points."""
+    """(M,) float32 share of each face's points that carry its label, as Result has it: 0 for an
+    unknown face, NaN for a face without points. A face's points are those of the tile that made
+    it (with its halo) nearest to it; the faces pass 2 leaves keep pass 1's values, so a point at
+    the edge of a pass-2 band may count for two faces or none."""
     face_point_counts: IntArray
-    """(M,) int32 points nearest to each face in the tile that made it (0: no points)."""
+    """(M,) int32 points nearest to each face in the tile that made it (0: no points); their sum
+    is near the number of points, a little more or less (see face_label_share)."""
     tiles: tuple[TileStats, ...]
     input_faces: int
     input_points: int
@@ -598,8 +600,9 @@ def simplify_tiled(mesh_path: PathLike, points_path: PathLike, out_path: PathLik
     points, and a halo: the faces within `halo` metres around the tile, all locked, with
     their points. Points near a cut are then associated with the faces they are nearest
     to and see their neighbours across it, while only the tile's faces change and keep
-    their labels (the halo's are dropped). The result keeps target_ratio of the input
-    faces (or about target_edges edges).
+    their labels and confidence (TiledResult; the halo's are dropped). The result keeps
+    target_ratio of the input faces (or about target_edges edges), written with each
+    face's label, instance, label share and point count.
 
     Tiles run as Dask tasks on `client` (a distributed.Client), by default on a
     LocalCluster of `workers` processes (default: one per core) of one thread each; a
