@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -21,6 +22,8 @@ using json = nlohmann::ordered_json;  // keys in the order written: files read l
 constexpr int kFloat = 5126;        // accessor componentType FLOAT
 constexpr int kArrayBuffer = 34962;  // bufferView target for vertex attributes
 constexpr char kSchemaClass[] = "semantic_feature";
+constexpr char kConfidenceClass[] = "face_confidence";
+constexpr float kNoShare = -1;  // label_share's noData: glTF allows no NaN, which the mesh holds for "no points"
 
 /// The GLB binary chunk and its buffer views. Every view starts on 8 bytes, the
 /// alignment EXT_structural_metadata asks of property table columns.
@@ -171,6 +174,56 @@ FaceFeatures face_features(const std::string& path, const Mesh& mesh) {
   return out;
 }
 
+/// A face confidence property the mesh has, written per corner as an EXT_structural_metadata
+/// property attribute: a float vertex attribute, as accessors of vertex attributes allow no
+/// 32-bit integers (and 16 bits would not hold every count).
+struct ConfidenceProperty {
+  const char* name;       ///< in the schema class face_confidence
+  const char* attribute;  ///< the primitives' vertex attribute
+  std::function<float(std::size_t)> value;  ///< of a face
+};
+
+/// Those of label_share and point_count the mesh has (meshes read from files may lack either).
+std::vector<ConfidenceProperty> confidence_properties(const std::string& path, const Mesh& mesh) {
+  std::vector<ConfidenceProperty> out;
+  if (!mesh.face_label_share.empty())
+    out.push_back({"label_share", "_LABEL_SHARE", [&mesh](std::size_t f) {
+                     const float share = mesh.face_label_share[f];
+                     return std::isnan(share) ? kNoShare : share;
+                   }});
+  if (!mesh.face_point_counts.empty()) {
+    for (const int count : mesh.face_point_counts)
+      if (count < 0 || count > (1 << 24))  // float counts are exact up to 2^24
+        throw InputError(path + ": a face's point count " + std::to_string(count) + " is outside 0 .. 2^24");
+    out.push_back({"point_count", "_POINT_COUNT",
+                   [&mesh](std::size_t f) { return static_cast<float>(mesh.face_point_counts[f]); }});
+  }
+  return out;
+}
+
+/// The schema class of the confidence properties, and the property attribute giving those present.
+json confidence_class() {
+  return {{"name", "Face confidence"},
+          {"description", "How far the points nearest to a face in the result support its label"},
+          {"properties",
+           {{"label_share",
+             {{"type", "SCALAR"},
+              {"componentType", "FLOAT32"},
+              {"noData", kNoShare},
+              {"description", "Share of the face's points that carry its label (0 for an unknown face); "
+                              "-1: the face has no points"}}},
+            {"point_count",
+             {{"type", "SCALAR"},
+              {"componentType", "FLOAT32"},
+              {"description", "Number of points nearest to the face (a whole number)"}}}}}};
+}
+
+json confidence_attribute(const std::vector<ConfidenceProperty>& properties) {
+  json attributes = json::object();
+  for (const ConfidenceProperty& property : properties) attributes[property.name] = {{"attribute", property.attribute}};
+  return {{"name", "face confidence"}, {"class", kConfidenceClass}, {"properties", attributes}};
+}
+
 /// The document's arrays as the classes are added.
 struct Body {
   BinaryChunk bin;
@@ -178,9 +231,11 @@ struct Body {
   BoundingBox local_box;  ///< in the tileset's frame: x east, y north, z up
 };
 
-/// One class's material and primitive: its faces' corners, unshared, with their feature ids.
+/// One class's material and primitive: its faces' corners, unshared, with their feature ids and the
+/// confidence properties given.
 void add_class_primitive(Body& body, const std::string& path, const Mesh& mesh, const Vec3& origin,
-                         const std::vector<std::size_t>& faces, const std::vector<int>& ids, const ClassInfo& info) {
+                         const std::vector<std::size_t>& faces, const std::vector<int>& ids, const ClassInfo& info,
+                         const std::vector<ConfidenceProperty>& confidence) {
   std::vector<float> positions, feature_column;
   std::set<int> present;
   for (const std::size_t f : faces) {
@@ -220,25 +275,39 @@ void add_class_primitive(Body& body, const std::string& path, const Mesh& mesh, 
          {"metallicFactor", 0.0},
          {"roughnessFactor", 1.0}}},
        {"doubleSided", true}});
+  json attributes = {{"POSITION", position_accessor}, {"_FEATURE_ID_0", position_accessor + 1}};
+  for (const ConfidenceProperty& property : confidence) {
+    std::vector<float> column;
+    for (const std::size_t f : faces) column.insert(column.end(), 3, property.value(f));
+    attributes[property.attribute] = body.accessors.size();
+    body.accessors.push_back({{"bufferView", body.bin.add(as_bytes(column), true)},
+                              {"componentType", kFloat},
+                              {"count", column.size()},
+                              {"type", "SCALAR"}});
+  }
   const json feature_ids = {{{"featureCount", present.size()}, {"attribute", 0}, {"propertyTable", 0}}};
+  json extensions = {{"EXT_mesh_features", {{"featureIds", feature_ids}}}};
+  if (!confidence.empty()) extensions["EXT_structural_metadata"] = {{"propertyAttributes", {0}}};
   body.primitives.push_back(
-      {{"attributes", {{"POSITION", position_accessor}, {"_FEATURE_ID_0", position_accessor + 1}}},
-       {"material", body.materials.size() - 1},
-       {"extensions", {{"EXT_mesh_features", {{"featureIds", feature_ids}}}}}});
+      {{"attributes", attributes}, {"material", body.materials.size() - 1}, {"extensions", extensions}});
 }
 
-/// The JSON chunk: one scene, node and mesh; the property table; the georeference in the scene's extras.
-std::string document(const Body& body, const FeatureTable& table, std::size_t buffer_length, const Vec3& origin,
-                     const std::string& crs) {
+/// The JSON chunk: one scene, node and mesh; the property table, and the confidence's property
+/// attribute when the mesh has any; the georeference in the scene's extras.
+std::string document(const Body& body, const FeatureTable& table, const std::vector<ConfidenceProperty>& confidence,
+                     std::size_t buffer_length, const Vec3& origin, const std::string& crs) {
   json georeference = {{"origin", {origin.x(), origin.y(), origin.z()}}};
   if (!crs.empty()) georeference["crs"] = crs;
+  json metadata = {{"schema", json::parse(table.schema_json)},
+                   {"propertyTables", {json::parse(table.property_table_json)}}};
+  if (!confidence.empty()) {
+    metadata["schema"]["classes"][kConfidenceClass] = confidence_class();
+    metadata["propertyAttributes"] = {confidence_attribute(confidence)};
+  }
   const json gltf = {
       {"asset", {{"version", "2.0"}, {"generator", "semcollapse"}}},
       {"extensionsUsed", {"EXT_mesh_features", "EXT_structural_metadata"}},
-      {"extensions",
-       {{"EXT_structural_metadata",
-         {{"schema", json::parse(table.schema_json)},
-          {"propertyTables", {json::parse(table.property_table_json)}}}}}},
+      {"extensions", {{"EXT_structural_metadata", metadata}}},
       {"scene", 0},
       {"scenes", {{{"nodes", {0}}, {"extras", {{"georeference", georeference}}}}}},
       {"nodes", {{{"mesh", 0}}}},
@@ -323,17 +392,20 @@ std::array<double, 16> ecef_transform(const Vec3& origin, const std::function<Ve
 void write_gltf(const std::string& path, const Mesh& mesh, const ClassTable& classes, const GltfOptions& options) {
   detail::check_length(path, mesh.face_labels.size(), mesh.faces.size(), "face_labels", "faces", true);
   detail::check_length(path, mesh.face_instances.size(), mesh.faces.size(), "face_instances", "faces", true);
+  detail::check_length(path, mesh.face_label_share.size(), mesh.faces.size(), "face_label_share", "faces", true);
+  detail::check_length(path, mesh.face_point_counts.size(), mesh.faces.size(), "face_point_counts", "faces", true);
   validate(mesh);
   const Vec3 origin = options.origin.value_or(default_origin(mesh));
   if (!origin.allFinite()) throw InputError(path + ": the origin is not finite");
   const FaceFeatures features = face_features(path, mesh);
+  const std::vector<ConfidenceProperty> confidence = confidence_properties(path, mesh);
   Body body;
   for (const auto& [label, faces] : features.faces_of_class)
-    add_class_primitive(body, path, mesh, origin, faces, features.ids, classes.lookup(label));
+    add_class_primitive(body, path, mesh, origin, faces, features.ids, classes.lookup(label), confidence);
   const FeatureTable table = feature_table(features.features, classes, body.bin.view_count());
   for (const std::string& column : table.columns) body.bin.add(column, false);
   const std::string binary = body.bin.padded();
-  const std::string json_text = document(body, table, binary.size(), origin, options.crs);
+  const std::string json_text = document(body, table, confidence, binary.size(), origin, options.crs);
 
   // Everything that can fail on bad input (the CRS included) is done before the first file is written.
   std::string tileset;
