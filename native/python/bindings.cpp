@@ -105,6 +105,14 @@ Mesh make_mesh(const Array<double>& vertices, const Array<int>& faces,
   return mesh;
 }
 
+/// Adds each face's label share and point count (either may be None) to a mesh of make_mesh.
+void add_confidence(Mesh& mesh, const std::optional<Array<float>>& face_label_share,
+                    const std::optional<Array<int>>& face_point_counts) {
+  if (face_label_share)
+    mesh.face_label_share.assign(face_label_share->data(), face_label_share->data() + face_label_share->size());
+  mesh.face_point_counts = to_ints(face_point_counts, "face_point_counts");
+}
+
 PointCloud make_cloud(const Array<double>& points, const Array<int>& labels,
                       const std::optional<Array<int>>& instances = std::nullopt) {
   PointCloud cloud;
@@ -348,10 +356,7 @@ void bind_io(py::module_& m) {
          const std::optional<Array<float>>& face_label_share, const std::optional<Array<int>>& face_point_counts,
          const ClassTable& classes, bool double_precision) {
         Mesh mesh = make_mesh(vertices, faces, face_labels, face_instances);
-        if (face_label_share)
-          mesh.face_label_share.assign(face_label_share->data(),
-                                         face_label_share->data() + face_label_share->size());
-        mesh.face_point_counts = to_ints(face_point_counts, "face_point_counts");
+        add_confidence(mesh, face_label_share, face_point_counts);
         validate(mesh);
         mesh.double_precision = double_precision;
         py::gil_scoped_release release;
@@ -377,9 +382,11 @@ void bind_gltf(py::module_& m) {
       "write_gltf",
       [](const std::string& path, const Array<double>& vertices, const Array<int>& faces,
          const std::optional<Array<int>>& face_labels, const std::optional<Array<int>>& face_instances,
+         const std::optional<Array<float>>& face_label_share, const std::optional<Array<int>>& face_point_counts,
          const ClassTable& classes, const std::optional<std::array<double, 3>>& origin, const std::string& crs,
          const std::optional<py::function>& to_ecef) {
-        const Mesh mesh = make_mesh(vertices, faces, face_labels, face_instances);
+        Mesh mesh = make_mesh(vertices, faces, face_labels, face_instances);
+        add_confidence(mesh, face_label_share, face_point_counts);
         GltfOptions options;
         if (origin) options.origin = Vec3((*origin)[0], (*origin)[1], (*origin)[2]);
         options.crs = crs;
@@ -393,7 +400,8 @@ void bind_gltf(py::module_& m) {
         write_gltf(path, mesh, classes, options);
       },  // `options` (holding the Python callable) dies after the GIL is back
       py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("face_labels"), py::arg("face_instances"),
-      py::arg("classes"), py::arg("origin"), py::arg("crs"), py::arg("to_ecef"));
+      py::arg("face_label_share"), py::arg("face_point_counts"), py::arg("classes"), py::arg("origin"),
+      py::arg("crs"), py::arg("to_ecef"));
 
   m.def("tileset_path", &tileset_path, py::arg("glb_path"));
 

@@ -33,12 +33,15 @@ def _to_ecef(crs: str):
 
 def write_gltf(path: PathLike, vertices: Any, faces: Any, face_labels: Any, face_instances: Any = None,
                classes: ClassTable | None = None, origin: Sequence[float] | None = None,
-               crs: str | None = None) -> None:
+               crs: str | None = None, *, face_label_share: Any = None, face_point_counts: Any = None) -> None:
     """Writes a binary glTF (.glb) whose faces carry their class and instance.
 
     Each face's row in an EXT_structural_metadata property table (class code, class
     name, instance id) is its EXT_mesh_features feature id, stored as the attribute
-    ``_FEATURE_ID_0`` on unshared vertices; one material per class. Vertices are
+    ``_FEATURE_ID_0`` on unshared vertices; one material per class. face_label_share and
+    face_point_counts (as a Result has them) become EXT_structural_metadata property
+    attributes of the class ``face_confidence``: float32 vertex attributes ``_LABEL_SHARE``
+    (-1, its noData, for NaN: a face without points) and ``_POINT_COUNT``, per corner. Vertices are
     stored around ``origin`` (default: the rounded centre of the faces' bounding box), which
     the scene's extras record as ``georeference.origin``, with ``crs`` when given.
     With ``crs`` (e.g. "EPSG:2154") a 3D Tiles 1.1 tileset (tileset_path(path)) is
@@ -53,9 +56,11 @@ def write_gltf(path: PathLike, vertices: Any, faces: Any, face_labels: Any, face
             raise ValueError(f"origin: expected 3 finite coordinates, got {origin}")
     if crs is not None and (not isinstance(crs, str) or not crs):
         raise ValueError(f"crs: expected a CRS name such as 'EPSG:2154', got {crs!r}")
+    support = _arrays.optional_shares("face_label_share", face_label_share, len(faces))
+    counts = _arrays.optional_per_item("face_point_counts", face_point_counts, len(faces), "face")
     to_ecef = _to_ecef(crs) if crs else None
-    _core.write_gltf(os.fspath(path), vertices, faces, face_labels, face_instances, classes._native, origin,
-                     crs or "", to_ecef)
+    _core.write_gltf(os.fspath(path), vertices, faces, face_labels, face_instances, support, counts,
+                     classes._native, origin, crs or "", to_ecef)
 
 
 def _georeferenced_box(path: str) -> tuple[list[float], list[float], list[float]]:
