@@ -87,6 +87,8 @@ class SemanticFaces:
     instances: np.ndarray
     materials: list[str]
     document: dict
+    label_share: np.ndarray | None = None  # NaN where the file has noData (a face without points)
+    point_counts: np.ndarray | None = None
 
 
 def property_table(document: dict, binary: bytes, index: int = 0) -> dict[str, list]:
@@ -111,11 +113,53 @@ def property_table(document: dict, binary: bytes, index: int = 0) -> dict[str, l
     return columns
 
 
+CONFIDENCE = {"label_share": "_LABEL_SHARE", "point_count": "_POINT_COUNT"}
+
+
+def confidence_attribute(document: dict) -> dict[str, str] | None:
+    """The attribute of each confidence property the file's property attribute gives (None without one),
+    checked against the class face_confidence: float32 scalars, label_share's noData -1."""
+    metadata = document["extensions"]["EXT_structural_metadata"]
+    classes = metadata["schema"]["classes"]
+    if "propertyAttributes" not in metadata:
+        assert "face_confidence" not in classes
+        return None
+    (attribute,) = metadata["propertyAttributes"]
+    assert attribute["class"] == "face_confidence"
+    properties = classes["face_confidence"]["properties"]
+    assert set(properties) == set(CONFIDENCE) and set(attribute["properties"]) <= set(CONFIDENCE)
+    for name, declared in properties.items():
+        assert (declared["type"], declared["componentType"]) == ("SCALAR", "FLOAT32")
+        assert not declared.get("required", False)  # either may be missing
+    assert properties["label_share"]["noData"] == -1 and "noData" not in properties["point_count"]
+    return {name: given["attribute"] for name, given in attribute["properties"].items()}
+
+
+def _confidence_of_faces(document: dict, binary: bytes, primitive: dict, attributes: dict[str, str] | None,
+                         faces: int) -> dict[str, np.ndarray]:
+    """A primitive's confidence per face: its property attributes' corners, checked to agree over each face."""
+    if attributes is None:
+        assert "EXT_structural_metadata" not in primitive.get("extensions", {})
+        assert not set(primitive["attributes"]) & set(CONFIDENCE.values())
+        return {}
+    assert primitive["extensions"]["EXT_structural_metadata"] == {"propertyAttributes": [0]}
+    out = {}
+    for name, semantic in attributes.items():
+        a = document["accessors"][primitive["attributes"][semantic]]
+        assert (a["componentType"], a["type"], a["count"]) == (5126, "SCALAR", 3 * faces)
+        corners = accessor(document, binary, primitive["attributes"][semantic]).reshape(-1, 3)
+        assert np.all(np.isfinite(corners)), "glTF allows no NaN or infinity"
+        assert np.all(corners == corners[:, :1]), f"a face's corners differ in {name}"
+        out[name] = corners[:, 0]
+    return out
+
+
 def read_semantic_glb(path: Path, alignment: int = 8, mesh_name: str | None = None) -> SemanticFaces:
     """Decodes each face's feature in the file's mesh (or the one named mesh_name), checking
     EXT_mesh_features and EXT_structural_metadata: both declared, a _FEATURE_ID_0 attribute
     constant over each face (unshared vertices), featureCount equal to the ids present, every
-    id a row of the mesh's property table."""
+    id a row of the mesh's property table; and its confidence, when the file has the property
+    attribute of face_confidence, checked by confidence_attribute and _confidence_of_faces."""
     document, binary = read_glb(path, alignment)
     assert {"EXT_mesh_features", "EXT_structural_metadata"} <= set(document["extensionsUsed"])
     assert "extensionsRequired" not in document  # both are optional extensions
@@ -123,7 +167,8 @@ def read_semantic_glb(path: Path, alignment: int = 8, mesh_name: str | None = No
     assert len(meshes) == 1
     table_index = meshes[0]["primitives"][0]["extensions"]["EXT_mesh_features"]["featureIds"][0]["propertyTable"]
     table = property_table(document, binary, table_index)
-    corners, ids, materials = [], [], []
+    attributes = confidence_attribute(document)
+    corners, ids, materials, confidence = [], [], [], {name: [] for name in attributes or {}}
     for mesh in meshes:
         for primitive in mesh["primitives"]:
             assert primitive.get("mode", 4) == 4 and "indices" not in primitive
@@ -139,11 +184,21 @@ def read_semantic_glb(path: Path, alignment: int = 8, mesh_name: str | None = No
             corners.append(position.reshape(-1, 3, 3))
             ids.append(per_face[:, 0].astype(np.int64))
             materials += [document["materials"][primitive["material"]]["name"]] * len(per_face)
+            for name, values in _confidence_of_faces(document, binary, primitive, attributes, len(per_face)).items():
+                confidence[name].append(values)
     ids = np.concatenate(ids)
     assert ids.max() < len(table["class_code"])
+    shares = np.concatenate(confidence["label_share"]) if "label_share" in confidence else None
+    if shares is not None:
+        assert np.all((shares == -1) | ((shares >= 0) & (shares <= 1)))
+        shares = np.where(shares == -1, np.nan, shares)
+    counts = np.concatenate(confidence["point_count"]) if "point_count" in confidence else None
+    if counts is not None:
+        assert np.all(counts == np.round(counts)) and counts.min() >= 0
+        counts = counts.astype(np.int64)
     return SemanticFaces(np.concatenate(corners), np.array(table["class_code"])[ids],
                          [table["class_name"][i] for i in ids], np.array(table["instance"])[ids], materials,
-                         document)
+                         document, shares, counts)
 
 
 def georeference(document: dict) -> dict:

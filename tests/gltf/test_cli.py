@@ -1,5 +1,5 @@
 """`semcollapse simplify ... -o out.glb --crs EPSG:2154`: the same structured mesh as the PLY
-output, with its classes in the glb, and a tileset that places it on the globe."""
+output, with its classes and confidence in the glb, and a tileset that places it on the globe."""
 
 import os
 import subprocess
@@ -55,6 +55,10 @@ def test_glb_holds_the_ply_result_and_its_classes(cli, crop, tmp_path, validator
     assert np.array_equal(read.codes[a], expected.face_labels[b])
     assert np.array_equal(read.instances[a], expected.face_instances[b])
     assert len(set(read.codes)) >= 3  # ground, buildings, trees at least
+    # Each face's confidence, as the PLY holds it; faces without points have noData.
+    assert np.array_equal(read.label_share[a], expected.face_label_share[b], equal_nan=True)
+    assert np.array_equal(read.point_counts[a], expected.face_point_counts[b])
+    assert np.isnan(read.label_share).sum() == (read.point_counts == 0).sum() > 0
 
     tileset = check_tileset(tmp_path / "result.tileset.json")
     placed = tile_to_ecef(tileset, corners.reshape(-1, 3))

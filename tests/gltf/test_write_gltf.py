@@ -6,7 +6,8 @@ import pyproj
 import pytest
 
 import semcollapse as sc
-from gltf_files import check_tileset, georeference, read_glb, read_semantic_glb, tile_to_ecef
+from gltf_files import (accessor, check_tileset, georeference, property_table, read_glb, read_semantic_glb,
+                        tile_to_ecef)
 from scene import ORIGIN, grid
 
 ASPRS = sc.ClassTable.asprs()
@@ -43,6 +44,70 @@ def test_faces_keep_their_class_instance_and_position(tmp_path, validator):
     assert np.allclose(building[:3], [((c / 255 + 0.055) / 1.055) ** 2.4 for c in ASPRS.lookup(6)[1]], atol=1e-6)
     table = document["extensions"]["EXT_structural_metadata"]["propertyTables"][0]
     assert table["count"] == 3  # (2, 0), (6, 1), (6, 2)
+
+
+def _file_order(read, vertices, faces):
+    """For each face of the file, its index in the input, matched by its corners."""
+    source = gltf_to_source(read.corners.astype(np.float64), np.array(georeference(read.document)["origin"]))
+    key = lambda c: np.lexsort(np.round(c, 3).reshape(len(c), -1).T)  # noqa: E731
+    order = np.empty(len(faces), np.int64)
+    order[key(source)] = key(vertices[faces])
+    assert np.abs(source - vertices[faces][order]).max() < 1e-5
+    return order
+
+
+def test_faces_carry_their_confidence(tmp_path, validator):
+    """label_share and point_count as property attributes, per corner; NaN (no points) as noData -1."""
+    vertices, faces, labels, instances = grid()
+    rng = np.random.default_rng(3)
+    counts = rng.integers(0, 40, len(faces)).astype(np.int32)
+    shares = rng.uniform(0.3, 1, len(faces)).astype(np.float32)
+    shares[counts == 0] = np.nan
+    shares[:5], counts[:5] = 0, 7  # unknown faces with points
+    assert np.isnan(shares).sum() > 5
+    path = tmp_path / "confidence.glb"
+    sc.write_gltf(path, vertices, faces, labels, instances, classes=ASPRS, face_label_share=shares,
+                  face_point_counts=counts)
+    validator(path)
+    read = read_semantic_glb(path)
+    order = _file_order(read, vertices, faces)
+    assert np.array_equal(read.codes, labels[order])
+    assert np.array_equal(read.label_share, shares[order], equal_nan=True)
+    assert np.array_equal(read.point_counts, counts[order])
+    document, binary = read_glb(path)
+    raw = np.concatenate([accessor(document, binary, p["attributes"]["_LABEL_SHARE"])
+                          for p in document["meshes"][0]["primitives"]])
+    assert np.array_equal(raw == -1, np.repeat(np.isnan(shares[order]), 3))  # noData on all three corners
+    # The feature ids and the property table are those of a file without confidence.
+    sc.write_gltf(tmp_path / "plain.glb", vertices, faces, labels, instances, classes=ASPRS)
+    plain = read_semantic_glb(tmp_path / "plain.glb")
+    assert plain.label_share is None and plain.point_counts is None
+    assert np.array_equal(plain.corners, read.corners) and np.array_equal(plain.instances, read.instances)
+    assert property_table(document, binary) == property_table(*read_glb(tmp_path / "plain.glb"))
+    schema = document["extensions"]["EXT_structural_metadata"]["schema"]
+    assert schema["classes"]["semantic_feature"] == plain.document["extensions"]["EXT_structural_metadata"][
+        "schema"]["classes"]["semantic_feature"]
+
+
+def test_either_confidence_property_alone(tmp_path, validator):
+    """A mesh read from a file with only one of them: the property attribute gives that one."""
+    vertices, faces, labels, _ = grid(4)
+    counts = np.arange(len(faces), dtype=np.int32)
+    sc.write_gltf(tmp_path / "counts.glb", vertices, faces, labels, face_point_counts=counts)
+    sc.write_gltf(tmp_path / "shares.glb", vertices, faces, labels, face_label_share=np.full(len(faces), np.nan))
+    for name in ("counts.glb", "shares.glb"):
+        validator(tmp_path / name)
+    only_counts, only_shares = read_semantic_glb(tmp_path / "counts.glb"), read_semantic_glb(tmp_path / "shares.glb")
+    assert only_counts.label_share is None and only_shares.point_counts is None
+    assert np.array_equal(only_counts.point_counts, counts[_file_order(only_counts, vertices, faces)])
+    assert np.isnan(only_shares.label_share).all()
+    with pytest.raises(ValueError, match="face_point_counts"):
+        sc.write_gltf(tmp_path / "bad.glb", vertices, faces, labels, face_point_counts=counts[:-1])
+    with pytest.raises(ValueError, match="point count -1"):
+        sc.write_gltf(tmp_path / "bad.glb", vertices, faces, labels, face_point_counts=counts - 1)
+    with pytest.raises(ValueError, match="face_label_share"):
+        sc.write_gltf(tmp_path / "bad.glb", vertices, faces, labels, face_label_share=np.full(len(faces), 2.0))
+    assert not (tmp_path / "bad.glb").exists()
 
 
 def test_without_instances_or_labels(tmp_path, validator):
