@@ -1,6 +1,7 @@
 // Shows a semcollapse glb coloured by class (its materials) and, for a clicked face, the class
 // and instance its EXT_mesh_features feature id points to in the EXT_structural_metadata
-// property table. Load a file with ?file=URL, the file input, or drag and drop.
+// property table, and its confidence (label share, point count) when the file's property
+// attributes give it. Load a file with ?file=URL, the file input, or drag and drop.
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
@@ -21,6 +22,7 @@ const controls = new OrbitControls(camera, renderer.domElement);
 controls.addEventListener("change", render);
 let model = null;
 let tables = [];  // decoded property tables: [{class_code, class_name, instance}]
+let propertyAttributes = [];  // per property attribute: {property: {attribute, noData}}
 
 function render() {
   renderer.render(scene, camera);
@@ -70,6 +72,16 @@ function decodeTables({ json, bin }) {
   });
 }
 
+/// Each property attribute's vertex attribute (as GLTFLoader names it: lower case) and noData per property.
+function decodePropertyAttributes({ json }) {
+  const metadata = json.extensions?.EXT_structural_metadata;
+  return (metadata?.propertyAttributes ?? []).map((attribute) => Object.fromEntries(
+    Object.entries(attribute.properties).map(([name, property]) => [name, {
+      attribute: property.attribute.toLowerCase(),
+      noData: metadata.schema.classes[attribute.class].properties[name].noData,
+    }])));
+}
+
 // ---- loading
 
 function showLegend(materials) {
@@ -86,6 +98,7 @@ function showLegend(materials) {
 async function load(buffer, name) {
   const chunks = glbChunks(buffer);
   tables = decodeTables(chunks);
+  propertyAttributes = decodePropertyAttributes(chunks);
   const gltf = await new GLTFLoader().parseAsync(buffer, "");
   if (model) scene.remove(model);
   highlight.removeFromParent();
@@ -138,7 +151,20 @@ window.addEventListener("drop", (event) => {
 
 // ---- picking
 
-/// The feature of the face under a canvas pixel: {classCode, className, instance, object, id}, or null.
+/// The values of a mesh's property attributes at a vertex: {property: value, null for noData}.
+function vertexProperties(object, vertex) {
+  const values = {};
+  for (const index of object.userData.gltfExtensions?.EXT_structural_metadata?.propertyAttributes ?? []) {
+    for (const [name, { attribute, noData }] of Object.entries(propertyAttributes[index] ?? {})) {
+      const column = object.geometry.getAttribute(attribute);
+      if (column) values[name] = column.getX(vertex) === noData ? null : column.getX(vertex);
+    }
+  }
+  return values;
+}
+
+/// The feature of the face under a canvas pixel: {classCode, className, instance, object, id,
+/// properties (of its property attributes)}, or null.
 function pick(x, y) {
   if (!model) return null;
   const ndc = new THREE.Vector2((x / window.innerWidth) * 2 - 1, -(y / window.innerHeight) * 2 + 1);
@@ -152,7 +178,7 @@ function pick(x, y) {
   const id = featureIds.getX(hit.face.a);  // the same on the face's three corners
   const table = tables[extension.featureIds[0].propertyTable];
   return { classCode: table.class_code[id], className: table.class_name[id], instance: table.instance[id],
-           object: hit.object, id };
+           object: hit.object, id, properties: vertexProperties(hit.object, hit.face.a) };
 }
 
 // The picked feature's faces (a class's instance), drawn over the model.
@@ -175,13 +201,22 @@ function showFeature(object, id) {
   object.add(highlight);
 }
 
+/// A face's confidence as text, when the file has it ("" otherwise).
+function confidenceText({ label_share: share, point_count: count }) {
+  if (share === undefined && count === undefined) return "";
+  if (count === 0 || share === null) return "\nNo points: no label share";
+  const points = count === undefined ? "" : `${count} point${count === 1 ? "" : "s"}`;
+  return share === undefined ? `\n${points}` : `\nLabel share ${share.toFixed(2)}${points && " of " + points}`;
+}
+
 renderer.domElement.addEventListener("click", (event) => {
   const feature = pick(event.clientX, event.clientY);
   showFeature(feature?.object, feature?.id);
   render();
   const text = !feature ? "No face there."
     : feature.classCode === null ? `Material ${feature.className} (no feature ids)`
-      : `Class ${feature.classCode} ${feature.className}\nInstance ${feature.instance === -1 ? "none" : feature.instance}`;
+      : `Class ${feature.classCode} ${feature.className}\nInstance ${feature.instance === -1 ? "none" : feature.instance}`
+        + confidenceText(feature.properties);
   document.getElementById("pick").textContent = text;
 });
 

@@ -1,4 +1,5 @@
-"""docs/viewer in headless Chromium: a result coloured by class, and a clicked face's class and instance."""
+"""docs/viewer in headless Chromium: a result coloured by class, and a clicked face's class, instance and
+confidence."""
 
 import functools
 import http.server
@@ -31,6 +32,10 @@ def site(tmp_path):
     (tmp_path / "viewer").symlink_to(VIEWER)
     vertices, faces, labels, instances = grid()
     sc.write_gltf(tmp_path / "result.glb", vertices, faces, labels, instances, classes=ASPRS, crs="EPSG:2154")
+    # The same with confidence: ground faces 0.75 of 12 points each, building faces without points.
+    ground = labels == 2
+    sc.write_gltf(tmp_path / "confidence.glb", vertices, faces, labels, instances, classes=ASPRS,
+                  face_label_share=np.where(ground, 0.75, np.nan), face_point_counts=np.where(ground, 12, 0))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(tmp_path)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
@@ -69,3 +74,14 @@ def test_clicked_face_shows_its_class(site, click, code, name, instance):
     assert closest_class(before) == code  # coloured by class where the face was picked
     assert after[0] > before[0] + 20 and after[1] > before[1] + 20  # then highlighted in yellow
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("click, text", [
+    ((0.35, 0.5), "Class 2 ground\nInstance 0\nLabel share 0.75 of 12 points"),
+    ((0.65, 0.35), "Class 6 building\nInstance 2\nNo points: no label share"),
+])
+def test_clicked_face_shows_its_confidence(site, click, text):
+    url, folder = site
+    result = snapshot(url.replace("result.glb", "confidence.glb"), folder / "confidence.png", click)
+    assert result["errors"] == []
+    assert result["pick"] == text
