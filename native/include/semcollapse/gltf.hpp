@@ -51,7 +51,10 @@ struct GltfOptions {
 /// Writes a glb: one primitive and one material (named and coloured after the class)
 /// per class present; vertices unshared, three per face, at (x, z, -y) - origin
 /// (glTF is y-up); the attribute _FEATURE_ID_0 gives each face's row in the property
-/// table (class code, class name, instance). The scene's extras hold
+/// table (class code, class name, instance). A mesh's face_label_share and face_point_counts,
+/// when present, become EXT_structural_metadata property attributes (class face_confidence) on
+/// the float attributes _LABEL_SHARE (-1, its noData, for NaN) and _POINT_COUNT, per corner;
+/// a point count beyond 2^24 (not exact as a float) is refused. The scene's extras hold
 /// {"georeference": {"origin": [x, y, z], "crs": ...}}. Like write_mesh, the files
 /// appear complete or not at all.
 void write_gltf(const std::string& path, const Mesh& mesh, const ClassTable& classes,
