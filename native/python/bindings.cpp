@@ -434,6 +434,11 @@ void bind_gltf(py::module_& m) {
         return py::make_tuple(table.schema_json, table.property_table_json, columns);
       },
       py::arg("labels"), py::arg("instances"), py::arg("classes"));
+
+  m.def("confidence_metadata", [] {
+    const ConfidenceMetadata metadata = confidence_metadata();
+    return py::make_tuple(metadata.class_id, metadata.class_json, metadata.property_attribute_json);
+  });
 }
 
 }  // namespace

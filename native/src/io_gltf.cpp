@@ -177,9 +177,14 @@ FaceFeatures face_features(const std::string& path, const Mesh& mesh) {
 /// A face confidence property the mesh has, written per corner as an EXT_structural_metadata
 /// property attribute: a float vertex attribute, as accessors of vertex attributes allow no
 /// 32-bit integers (and 16 bits would not hold every count).
-struct ConfidenceProperty {
+struct ConfidenceName {
   const char* name;       ///< in the schema class face_confidence
   const char* attribute;  ///< the primitives' vertex attribute
+};
+constexpr ConfidenceName kShareName{"label_share", "_LABEL_SHARE"}, kCountName{"point_count", "_POINT_COUNT"};
+
+struct ConfidenceProperty {
+  ConfidenceName names;
   std::function<float(std::size_t)> value;  ///< of a face
 };
 
@@ -187,7 +192,7 @@ struct ConfidenceProperty {
 std::vector<ConfidenceProperty> confidence_properties(const std::string& path, const Mesh& mesh) {
   std::vector<ConfidenceProperty> out;
   if (!mesh.face_label_share.empty())
-    out.push_back({"label_share", "_LABEL_SHARE", [&mesh](std::size_t f) {
+    out.push_back({kShareName, [&mesh](std::size_t f) {
                      const float share = mesh.face_label_share[f];
                      return std::isnan(share) ? kNoShare : share;
                    }});
@@ -195,7 +200,7 @@ std::vector<ConfidenceProperty> confidence_properties(const std::string& path, c
     for (const int count : mesh.face_point_counts)
       if (count < 0 || count > (1 << 24))  // float counts are exact up to 2^24
         throw InputError(path + ": a face's point count " + std::to_string(count) + " is outside 0 .. 2^24");
-    out.push_back({"point_count", "_POINT_COUNT",
+    out.push_back({kCountName,
                    [&mesh](std::size_t f) { return static_cast<float>(mesh.face_point_counts[f]); }});
   }
   return out;
@@ -218,9 +223,9 @@ json confidence_class() {
               {"description", "Number of points nearest to the face (a whole number)"}}}}}};
 }
 
-json confidence_attribute(const std::vector<ConfidenceProperty>& properties) {
+json confidence_attribute(const std::vector<ConfidenceName>& properties) {
   json attributes = json::object();
-  for (const ConfidenceProperty& property : properties) attributes[property.name] = {{"attribute", property.attribute}};
+  for (const ConfidenceName& property : properties) attributes[property.name] = {{"attribute", property.attribute}};
   return {{"name", "face confidence"}, {"class", kConfidenceClass}, {"properties", attributes}};
 }
 
@@ -279,7 +284,7 @@ void add_class_primitive(Body& body, const std::string& path, const Mesh& mesh, 
   for (const ConfidenceProperty& property : confidence) {
     std::vector<float> column;
     for (const std::size_t f : faces) column.insert(column.end(), 3, property.value(f));
-    attributes[property.attribute] = body.accessors.size();
+    attributes[property.names.attribute] = body.accessors.size();
     body.accessors.push_back({{"bufferView", body.bin.add(as_bytes(column), true)},
                               {"componentType", kFloat},
                               {"count", column.size()},
@@ -302,7 +307,9 @@ std::string document(const Body& body, const FeatureTable& table, const std::vec
                    {"propertyTables", {json::parse(table.property_table_json)}}};
   if (!confidence.empty()) {
     metadata["schema"]["classes"][kConfidenceClass] = confidence_class();
-    metadata["propertyAttributes"] = {confidence_attribute(confidence)};
+    std::vector<ConfidenceName> names;
+    for (const ConfidenceProperty& property : confidence) names.push_back(property.names);
+    metadata["propertyAttributes"] = {confidence_attribute(names)};
   }
   const json gltf = {
       {"asset", {{"version", "2.0"}, {"generator", "semcollapse"}}},
@@ -320,6 +327,10 @@ std::string document(const Body& body, const FeatureTable& table, const std::vec
 }
 
 }  // namespace
+
+ConfidenceMetadata confidence_metadata() {
+  return {kConfidenceClass, confidence_class().dump(), confidence_attribute({kShareName, kCountName}).dump()};
+}
 
 FeatureTable feature_table(const std::vector<Feature>& features, const ClassTable& classes, int first_view) {
   FeatureTable table;

@@ -110,3 +110,13 @@ def feature_table(labels: Any, instances: Any, classes: ClassTable) -> tuple[dic
     instances = _arrays.per_item("instances", instances, len(labels), "feature")
     schema, table, columns = _core.feature_table(labels, instances, classes._native)
     return json.loads(schema), json.loads(table), list(columns)
+
+
+def confidence_metadata() -> tuple[str, dict, dict]:
+    """The EXT_structural_metadata description of the faces' confidence as write_gltf stores it:
+    the schema class's id ("face_confidence"), its definition, and a ``propertyAttributes`` entry
+    giving both its properties: label_share (noData -1: a face without points) on the float vertex
+    attribute ``_LABEL_SHARE`` and point_count on ``_POINT_COUNT``, a face's value on each of its
+    corners. For writers of their own glTF, such as the Blender export hook."""
+    class_id, definition, attribute = _core.confidence_metadata()
+    return class_id, json.loads(definition), json.loads(attribute)

@@ -226,6 +226,19 @@ def test_feature_table_matches_the_writer(tmp_path):
     assert table["count"] == metadata["propertyTables"][0]["count"] == len(features)
 
 
+def test_confidence_metadata_matches_the_writer(tmp_path):
+    """The Blender export hook takes the confidence's class and property attribute from confidence_metadata."""
+    from semcollapse._gltf import confidence_metadata
+
+    vertices, faces, labels, _ = grid(2)
+    sc.write_gltf(tmp_path / "c.glb", vertices, faces, labels, face_label_share=np.full(len(faces), 0.5),
+                  face_point_counts=np.full(len(faces), 3))
+    metadata = read_glb(tmp_path / "c.glb")[0]["extensions"]["EXT_structural_metadata"]
+    class_id, definition, attribute = confidence_metadata()
+    assert metadata["schema"]["classes"][class_id] == definition
+    assert metadata["propertyAttributes"] == [attribute]
+
+
 def test_tileset_uri_is_escaped(tmp_path):
     vertices, faces, labels, _ = grid(2)
     sc.write_gltf(tmp_path / "my result #1.glb", vertices, faces, labels, crs="EPSG:2154")

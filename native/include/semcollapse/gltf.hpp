@@ -36,6 +36,17 @@ struct FeatureTable {
 };
 FeatureTable feature_table(const std::vector<Feature>& features, const ClassTable& classes, int first_view);
 
+/// The EXT_structural_metadata description of the faces' confidence as write_gltf stores it: the
+/// schema class and a "propertyAttributes" entry giving both its properties, label_share (noData -1:
+/// a face without points) on the float vertex attribute _LABEL_SHARE and point_count on
+/// _POINT_COUNT, each a face's value on its three corners. For writers of their own glTF.
+struct ConfidenceMetadata {
+  std::string class_id;                 ///< the class's key in the schema's "classes"
+  std::string class_json;               ///< its definition
+  std::string property_attribute_json;  ///< a "propertyAttributes" entry of that class
+};
+ConfidenceMetadata confidence_metadata();
+
 struct GltfOptions {
   /// The point of the source coordinates that becomes the glTF origin. Default: the
   /// centre of the faces' bounding box rounded to whole units, so that float32
