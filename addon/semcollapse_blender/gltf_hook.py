@@ -8,6 +8,10 @@ exposes as ``glTF2ExportUserExtension``. For every mesh with the face attribute
   adds the EXT_mesh_features attribute ``_FEATURE_ID_0``: the face's row in
 - an EXT_structural_metadata property table (class code, class name, instance id) built by
   the semcollapse library itself, so Blender's files and the library's hold the same table;
+- when the mesh also has the face attributes ``label_share`` and ``point_count`` (a result's
+  confidence), adds them per corner as the float attributes ``_LABEL_SHARE`` (-1, the noData, for
+  a face without points: point count 0) and ``_POINT_COUNT``, the property attribute of the class
+  ``face_confidence``, both as the library describes them (``sc._gltf.confidence_metadata``);
 - moves the scene to a local origin (the root nodes' whole-unit centre) and records where that
   origin truly is (adding the scene's ``semcollapse_offset``, set by the add-on's importers) and
   the scene's ``semcollapse_crs`` custom property, when set, in the scene's extras.
@@ -63,6 +67,7 @@ class glTF2ExportUserExtension:
         self.Extension = Extension
         self.ChildOfRootExtension = ChildOfRootExtension
         self.schema = None
+        self.confidence = None  # the confidence's class id, definition and property attribute, once a mesh has it
 
     # -- meshes
 
@@ -82,6 +87,9 @@ class glTF2ExportUserExtension:
                      if scene_io.INSTANCE_ATTRIBUTE in blender_mesh.attributes else np.full_like(labels, -1))
         features, ids = np.unique(np.column_stack([labels, instances]), axis=0, return_inverse=True)
         ids = ids.reshape(-1)
+        confidence = self._confidence(blender_mesh, polygons)
+        if confidence and self.confidence is None:
+            self.confidence = sc._gltf.confidence_metadata()
 
         binary = type(primitives[0].attributes["POSITION"].buffer_view)  # the exporter's BinaryData
         self.schema, table, columns = sc._gltf.feature_table(features[:, 0], features[:, 1], _class_table())
@@ -99,6 +107,26 @@ class glTF2ExportUserExtension:
             primitive.extensions[FEATURES] = self.Extension(FEATURES, {"featureIds": [{
                 "featureCount": int(len(np.unique(face_ids))), "attribute": 0, "propertyTable": property_table}]},
                 required=False)
+            for name, values in confidence.items():
+                semantic = self.confidence[2]["properties"][name]["attribute"]  # the property's vertex attribute
+                primitive.attributes[semantic] = self._accessor(np.repeat(values[group], 3), binary)
+            if confidence:
+                primitive.extensions[METADATA] = self.Extension(METADATA, {"propertyAttributes": [0]}, required=False)
+
+    @staticmethod
+    def _confidence(blender_mesh, polygons):
+        """Each loop triangle's label share (-1 without points) and point count, as float32, by their
+        face attribute's name (that of the property too); empty when the mesh lacks either."""
+        names = (scene_io.SHARE_ATTRIBUTE, scene_io.POINT_COUNT_ATTRIBUTE)
+        if not all(n in blender_mesh.attributes and blender_mesh.attributes[n].domain == 'FACE' for n in names):
+            return {}
+        counts = scene_io.int_values(blender_mesh, scene_io.POINT_COUNT_ATTRIBUTE)[polygons]
+        if counts.min(initial=0) < 0 or counts.max(initial=0) > 1 << 24:  # float counts are exact up to 2^24
+            _warn(f"mesh '{blender_mesh.name}': a point count is outside 0 .. 2^24; exported without confidence")
+            return {}
+        shares = scene_io.float_values(blender_mesh, scene_io.SHARE_ATTRIBUTE)[polygons]
+        return {scene_io.SHARE_ATTRIBUTE: np.where(counts == 0, np.float32(-1), shares).astype(np.float32),
+                scene_io.POINT_COUNT_ATTRIBUTE: counts.astype(np.float32)}
 
     def _triangles_of(self, primitives, blender_mesh, triangles, slot_count, export_settings):
         """For each triangle primitive, the indices of its loop triangles (those of one material slot, in
@@ -177,5 +205,11 @@ class glTF2ExportUserExtension:
             s.extras = {**(s.extras or {}), "georeference": georeference}
 
     def gather_gltf_extensions_hook(self, gltf2_plan, export_settings):
-        if self.schema is not None:  # the property tables are there already, placed by the exporter
-            gltf2_plan.extensions.setdefault(METADATA, {})["schema"] = self.schema
+        if self.schema is None:
+            return
+        metadata = gltf2_plan.extensions.setdefault(METADATA, {})  # holding the exporter's property tables
+        metadata["schema"] = self.schema
+        if self.confidence is not None:  # every primitive with confidence names property attribute 0
+            class_id, definition, attribute = self.confidence
+            self.schema.setdefault("classes", {})[class_id] = definition
+            metadata["propertyAttributes"] = [attribute]

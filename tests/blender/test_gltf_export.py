@@ -1,14 +1,16 @@
-"""File > Export > glTF with default settings keeps the classes: the add-on's export hook writes
-EXT_mesh_features and EXT_structural_metadata, and the Khronos validator finds nothing wrong.
-On every Blender of the suite (Debian's 3.4 and the bpy releases)."""
+"""File > Export > glTF with default settings keeps the classes and the confidence: the add-on's
+export hook writes EXT_mesh_features and EXT_structural_metadata (a property table, and property
+attributes for each face's label share and point count), and the Khronos validator finds nothing
+wrong. On every Blender of the suite (Debian's 3.4 and the bpy releases)."""
 
 import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "gltf"))
-from gltf_files import georeference, khronos_validate, read_glb, read_semantic_glb  # noqa: E402
+from gltf_files import accessor, georeference, khronos_validate, read_glb, read_semantic_glb  # noqa: E402
 
 GEO = (650000.0, 6860000.0, 100.0)
 
@@ -58,8 +60,11 @@ def test_simplify_result_exports_its_classes(blender, tmp_path):
         mesh = result.data
         polygon = np.empty(len(mesh.loop_triangles), np.int32)
         mesh.loop_triangles.foreach_get("polygon_index", polygon)
+        scene_io = addon("scene_io")
         np.savez({str(saved)!r}, corners=true_world(result)[loop_triangles(mesh)],
-                 labels=attribute(mesh, "semantic_label")[polygon], instances=attribute(mesh, "instance_id")[polygon])
+                 labels=attribute(mesh, "semantic_label")[polygon], instances=attribute(mesh, "instance_id")[polygon],
+                 shares=scene_io.float_values(mesh, "label_share")[polygon],
+                 counts=scene_io.int_values(mesh, "point_count")[polygon])
     """ + _EXIT)
     khronos_validate(glb)
     corners, read = true_faces(glb, "grid structured")
@@ -67,6 +72,10 @@ def test_simplify_result_exports_its_classes(blender, tmp_path):
     got, want = same_faces(corners, expected["corners"], 1e-3)
     assert np.array_equal(read.codes[got], expected["labels"][want])
     assert np.array_equal(read.instances[got], expected["instances"][want])
+    assert expected["counts"].max() > 0
+    assert np.array_equal(read.point_counts[got], expected["counts"][want])
+    shares = np.where(expected["counts"] == 0, np.nan, expected["shares"])  # no points: noData in the file
+    assert np.array_equal(read.label_share[got], shares[want], equal_nan=True)
     names = {2: "ground", 6: "building"}
     assert [read.names[i] for i in got] == [names[c] for c in expected["labels"][want]]
     assert read.materials == read.names  # one material per class, named after it
@@ -76,8 +85,11 @@ def test_simplify_result_exports_its_classes(blender, tmp_path):
     assert "extensionsRequired" not in document
 
 
-def test_imported_mesh_keeps_its_true_position(blender, tmp_path, sc):
-    """A labeled PLY through the add-on's importer (recentred, semcollapse_offset) and out as glTF."""
+@pytest.mark.parametrize("confidence", [False, True], ids=["classes", "classes and confidence"])
+def test_imported_mesh_keeps_its_true_position(blender, tmp_path, sc, confidence):
+    """A labeled PLY through the add-on's importer (recentred, semcollapse_offset) and out as glTF; its
+    label shares and point counts, when it has them, too: a face without points (NaN in the PLY,
+    0 in Blender) has the noData -1 in the glb."""
     u = np.linspace(-4, 4, 9)
     x, y = (c.ravel() for c in np.meshgrid(u, u))
     vertices = np.column_stack([x, y, 0.2 * np.sin(x)]) + GEO + [0.37, 0.61, 0.05]
@@ -85,8 +97,11 @@ def test_imported_mesh_keeps_its_true_position(blender, tmp_path, sc):
     faces = np.concatenate([np.column_stack([a, a + 1, a + 10]), np.column_stack([a, a + 10, a + 9])])
     labels = np.where(vertices[faces].mean(axis=1)[:, 0] > GEO[0], 6, 2).astype(np.int32)
     instances = np.where(labels == 6, 4, 0).astype(np.int32)
+    counts = (np.arange(len(faces)) % 7).astype(np.int32)  # every seventh face without points
+    shares = np.where(counts == 0, np.nan, np.linspace(0.25, 1, len(faces))).astype(np.float32)
     ply, glb = tmp_path / "labeled.ply", tmp_path / "labeled.glb"
-    sc.write_mesh(ply, vertices, faces, labels, instances, double_precision=True)
+    sc.write_mesh(ply, vertices, faces, labels, instances, double_precision=True,
+                  **(dict(face_label_share=shares, face_point_counts=counts) if confidence else {}))
     blender.script(f"""
         from bpy_scene import empty_scene
         empty_scene()
@@ -100,6 +115,15 @@ def test_imported_mesh_keeps_its_true_position(blender, tmp_path, sc):
     assert np.array_equal(read.codes[got], labels[want])
     assert np.array_equal(read.instances[got], instances[want])
     assert "crs" not in georeference(read.document)
+    if not confidence:
+        assert read.label_share is None and read.point_counts is None  # no property attribute
+        return
+    assert np.array_equal(read.point_counts[got], counts[want])
+    assert np.array_equal(read.label_share[got], shares[want], equal_nan=True)
+    document, binary = read_glb(glb, alignment=4)
+    shares_stored = np.concatenate([accessor(document, binary, p["attributes"]["_LABEL_SHARE"])
+                                    for m in document["meshes"] if m["name"] == "labeled" for p in m["primitives"]])
+    assert np.count_nonzero(shares_stored == -1) == 3 * np.count_nonzero(counts == 0)  # the noData itself
 
 
 def test_meshes_without_classes_export_unchanged(blender, tmp_path):
