@@ -4,11 +4,10 @@
 For each city side, area-uniform and airborne sampling, without and with 0.5 % of
 the labels flipped at random: geometry-only, the complete method with the paper's
 weights and with the urban preset (beta and gamma a thousandth of the paper's, the
-Poisson occupancy test), each
-at a tenth of the input's edges, and
-their wrong-point % against the labels given and against the noise-free ones
-(make_city's true_label), unknown-face %, mean and max distance, contour length,
-CPU time of the simplification (user + system), and the sanity counts. The table
+Poisson occupancy test), each at a tenth of the input's edges, and their wrong-point %
+against the labels given and against the noise-free ones (make_city's true_label),
+unknown-face %, mean and max distance, contour length, CPU time of the simplification
+(user + system), and the sanity counts. The table
 goes to its section of docs/results.md, beside Table 1.
 
 Scenes and results are kept in --work, one JSON file per run: an interrupted or
@@ -148,8 +147,8 @@ def main():
               "4 points per m2 of surface, or of horizontal footprint when airborne: walls 5 %, flight strips 1, "
               "0.55 and 1.6 times, ponds 2 %), each simplified to a tenth of its edges with the default parameters "
               "(complete, the paper's weights), the `urban` preset (complete, beta and gamma a thousandth of the "
-              "paper's, `--occupancy poisson`) or the `without_point_cloud` preset (geometry-only, whose faces take their points' "
-              "majority at the end). Flips: share of the points given another class at random; wrong points "
+              "paper's, `--occupancy poisson`) or the `without_point_cloud` preset (geometry-only, whose faces "
+              "take their points' majority at the end). Flips: share of the points given another class at random; wrong points "
               "against the labels given and against the noise-free ones (`true_label`; the boundary noise both "
               "share stays). Distances in mm; CPU: user + system time of the simplification, one thread.\n\n")
     write_section(args.out, "urban", header + "\n".join(lines + [""] + verdict))
