@@ -127,9 +127,7 @@ class SEMCOLLAPSE_OT_load_preset(bpy.types.Operator):
 
     preset: bpy.props.EnumProperty(
         name="Preset",
-        items=[(name, name.replace("_", " ").capitalize(),
-                "Semantic weights a thousandth of the paper's and the Poisson occupancy test, for cities in metres"
-                if name == "urban" else f"Table 1 row '{name.replace('_', ' ')}'") for name in sc.preset_names()])
+        items=[(name, name.replace("_", " ").capitalize(), sc.preset_description(name)) for name in sc.preset_names()])
 
     def execute(self, context):
         settings.store_params(context.scene.semcollapse, sc.Params.preset(self.preset))

@@ -169,7 +169,7 @@ void bind_params(py::module_& m) {
   // The rows of params.def: name, group, option, symbol, label, help, choices (an enum's value names, else empty).
   m.attr("param_table") = py::tuple(rows);
 
-  m.def("preset", &preset, py::arg("name"), "The parameters of a Table 1 row.");
+  m.def("preset", &preset, py::arg("name"), "The parameters of a Table 1 row, or of \"urban\".");
   m.def(
       "preset_names",
       [] {
@@ -177,7 +177,8 @@ void bind_params(py::module_& m) {
         for (const char* const* name = preset_names(); *name; ++name) names.emplace_back(*name);
         return names;
       },
-      "The preset names, in Table 1 order.");
+      "The preset names: Table 1's rows in its order, then \"urban\".");
+  m.def("preset_description", &preset_description, py::arg("name"), "One line saying what a preset is.");
 }
 
 void bind_progress(py::module_& m) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <omp.h>
 
@@ -11,14 +12,25 @@ namespace semcollapse {
 
 namespace {
 
-const char* const kPresets[] = {"complete",
-                                "without_point_cloud",
-                                "without_segmentation_placement",
-                                "without_direct_search",
-                                "without_initial_division",
-                                "without_edge_points",
-                                "urban",
-                                nullptr};
+struct PresetInfo {
+  const char* name;
+  const char* description;
+};
+const PresetInfo kPresets[] = {
+    {"complete", "Table 1 row 'complete'"},
+    {"without_point_cloud", "Table 1 row 'without point cloud'"},
+    {"without_segmentation_placement", "Table 1 row 'without segmentation placement'"},
+    {"without_direct_search", "Table 1 row 'without direct search'"},
+    {"without_initial_division", "Table 1 row 'without initial division'"},
+    {"without_edge_points", "Table 1 row 'without edge points'"},
+    {"urban", "Semantic weights a thousandth of the paper's and the Poisson occupancy test, for cities in metres"},
+};
+
+std::string known_presets() {
+  std::string known;
+  for (const PresetInfo& p : kPresets) known += std::string(known.empty() ? "" : ", ") + p.name;
+  return known;
+}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw InputError("invalid parameter: " + what);
@@ -124,11 +136,23 @@ Params preset(const std::string& name) {
     p.occupancy = Occupancy::Poisson;
     return p;
   }
-  std::string known;
-  for (const char* const* n = kPresets; *n; ++n) known += std::string(known.empty() ? "" : ", ") + *n;
-  throw InputError("unknown preset '" + name + "' (known: " + known + ")");
+  throw InputError("unknown preset '" + name + "' (known: " + known_presets() + ")");
 }
 
-const char* const* preset_names() { return kPresets; }
+const char* const* preset_names() {
+  static const std::vector<const char*> names = [] {
+    std::vector<const char*> out;
+    for (const PresetInfo& p : kPresets) out.push_back(p.name);
+    out.push_back(nullptr);
+    return out;
+  }();
+  return names.data();
+}
+
+const char* preset_description(const std::string& name) {
+  for (const PresetInfo& p : kPresets)
+    if (name == p.name) return p.description;
+  throw InputError("unknown preset '" + name + "' (known: " + known_presets() + ")");
+}
 
 }  // namespace semcollapse

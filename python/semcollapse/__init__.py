@@ -19,7 +19,7 @@ from ._analysis import Metrics, evaluate, label_faces
 from ._classes import ClassTable
 from ._gltf import tileset_path, write_gltf, write_tileset
 from ._io import Mesh, PointCloud, read_mesh, read_points, write_mesh, write_points
-from ._params import Params, preset_names
+from ._params import Params, preset_description, preset_names
 from ._pipeline import CancelToken, Cancelled, Result, RunStats, simplify
 from ._tiles import TiledResult, TileStats, simplify_tiled
 
@@ -40,6 +40,7 @@ __all__ = [
     "__version__",
     "evaluate",
     "label_faces",
+    "preset_description",
     "preset_names",
     "read_mesh",
     "read_points",

@@ -95,3 +95,8 @@ class Params(_core.Params):
 def preset_names() -> list[str]:
     """The names accepted by Params.preset(): the paper's Table 1 rows in its order, then "urban"."""
     return _core.preset_names()
+
+
+def preset_description(name: str) -> str:
+    """One line saying what the preset `name` is, for menus; ValueError for another name."""
+    return _core.preset_description(name)

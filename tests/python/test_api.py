@@ -6,9 +6,9 @@ import subprocess
 import semcollapse as sc
 
 PUBLIC = {"CancelToken", "Cancelled", "ClassTable", "Mesh", "Metrics", "Params", "PointCloud", "Result", "RunStats",
-          "TileStats", "TiledResult", "__version__", "evaluate", "label_faces", "preset_names", "read_mesh",
-          "read_points", "simplify", "simplify_tiled", "tileset_path", "write_gltf", "write_mesh", "write_points",
-          "write_tileset"}
+          "TileStats", "TiledResult", "__version__", "evaluate", "label_faces", "preset_description", "preset_names",
+          "read_mesh", "read_points", "simplify", "simplify_tiled", "tileset_path", "write_gltf", "write_mesh",
+          "write_points", "write_tileset"}
 
 
 def test_exports():

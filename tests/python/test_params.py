@@ -95,3 +95,11 @@ def test_presets_are_table_1_and_urban():
 def test_unknown_preset_is_value_error():
     with pytest.raises(ValueError, match="unknown preset 'fast'"):
         sc.Params.preset("fast")
+    with pytest.raises(ValueError, match="unknown preset 'fast'"):
+        sc.preset_description("fast")
+
+
+def test_every_preset_describes_itself():
+    assert sc.preset_description("without_point_cloud") == "Table 1 row 'without point cloud'"
+    assert "cities in metres" in sc.preset_description("urban")
+    assert all(sc.preset_description(name) for name in sc.preset_names())

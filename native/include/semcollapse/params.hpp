@@ -76,9 +76,12 @@ const std::vector<ParamInfo>& param_table();
 
 /// The rows of the paper's Table 1, by name: "complete", "without_point_cloud",
 /// "without_segmentation_placement", "without_direct_search",
-/// "without_initial_division", "without_edge_points". Throws InputError for another name.
+/// "without_initial_division", "without_edge_points"; and "urban", for cities in metres.
+/// Throws InputError for another name.
 Params preset(const std::string& name);
-/// The preset names, in Table 1 order.
+/// The preset names: Table 1's rows in its order, then "urban"; null-terminated.
 const char* const* preset_names();
+/// One line saying what a preset is, for menus. Throws InputError for an unknown name.
+const char* preset_description(const std::string& name);
 
 }  // namespace semcollapse
