@@ -1,6 +1,7 @@
 """What the benchmarks that write docs/results.md share: running a measured
 command, and replacing one section of the file (each benchmark owns its own, between
 markers, so that one benchmark's run leaves the others' tables as they are)."""
+import json
 import os
 import subprocess
 import sys
@@ -27,6 +28,14 @@ def run_measured(command):
         if os.waitstatus_to_exitcode(status) != 0:
             sys.exit(f"{' '.join(map(str, command))} failed:\n{error}")
         return wall, usage.ru_utime + usage.ru_stime, int(peak.read().split()[-1]) / 1024
+
+
+def evaluate(cli, mesh, points, result, label_property=None):
+    """`semcollapse evaluate --json`: the paper's metrics of `result` against the input and its points."""
+    command = [cli, "evaluate", mesh, points, result, "--json"]
+    if label_property:
+        command += ["--label-property", label_property]
+    return json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout)
 
 
 def write_section(path: Path, key: str, text: str):

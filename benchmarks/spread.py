@@ -14,10 +14,8 @@ usage: benchmarks/spread.py [--build DIR] [--datasets DIR] [--models bunny,fandi
                             [--rotations K] [--angle RADIANS] [--jobs N] [-- SIMPLIFY OPTIONS]
 """
 import argparse
-import json
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -25,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from results_md import write_section
+from results_md import evaluate, run_measured, write_section
 from table1 import MODELS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,18 +48,11 @@ def write_rotated(sc, mesh, cloud, r: np.ndarray, directory: Path):
     sc.write_points(directory / "points.ply", points, cloud.labels)
 
 
-def checked(command: list) -> str:
-    done = subprocess.run(list(map(str, command)), capture_output=True, text=True)
-    if done.returncode != 0:
-        sys.exit(f"spread: {' '.join(map(str, command))} failed:\n{done.stderr}")
-    return done.stdout
-
-
 def run(cli: Path, directory: Path, edges: int, row: str, options: list) -> dict:
     mesh, points, out = directory / "mesh.ply", directory / "points.ply", directory / "result.ply"
-    checked([cli, "simplify", mesh, points, "-o", out, "--edges", edges, "--preset", row, "--quiet",
-             "--no-metrics", "--threads", 1, *options])
-    return json.loads(checked([cli, "evaluate", mesh, points, out, "--json"]))
+    run_measured([cli, "simplify", mesh, points, "-o", out, "--edges", edges, "--preset", row, "--quiet",
+                  "--no-metrics", "--threads", 1, *options])
+    return evaluate(cli, mesh, points, out)
 
 
 def main():

@@ -9,14 +9,12 @@ is also written to its section of docs/results.md.
 usage: benchmarks/table1.py [--build DIR] [--datasets DIR] [--models bunny,fandisk] [--rows NAME,...]
 """
 import argparse
-import json
 import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from results_md import run_measured, write_section
+from results_md import evaluate, run_measured, write_section
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -65,8 +63,7 @@ def main():
                 out = Path(tmp) / f"{model}_{row}.ply"
                 wall, _, peak = run_measured([cli, "simplify", mesh, points, "-o", out, "--edges", str(MODELS[model]),
                                            "--preset", row, "--quiet", "--no-metrics"])
-                m = json.loads(subprocess.run([cli, "evaluate", mesh, points, out, "--json"], check=True,
-                                              capture_output=True, text=True).stdout)
+                m = evaluate(cli, mesh, points, out)
                 paper = PAPER.get((model, row))
                 paper_text = " / ".join(f"{v:g}" for v in paper) if paper else "-"
                 line = (f"| {model} | {row} | {1000 * m['mean_distance']:.3f} | {1000 * m['max_distance']:.2f} | "

@@ -25,7 +25,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from results_md import run_measured, write_section
+from results_md import evaluate, run_measured, write_section
 from tiles import edges_of
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,13 +50,6 @@ def input_edges(cli_build, mesh):
     import semcollapse as sc
 
     return edges_of(sc.read_mesh(mesh).faces)[0]
-
-
-def evaluate(cli, mesh, points, result, label_property=None):
-    command = [cli, "evaluate", mesh, points, result, "--json"]
-    if label_property:
-        command += ["--label-property", label_property]
-    return json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout)
 
 
 def measure(args, cli, size, sampling, flips, method):
