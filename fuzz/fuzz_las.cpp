@@ -4,13 +4,13 @@
 #include <cstdint>
 #include <string>
 
-#include "../native/src/io_detail.hpp"
+#include "semcollapse/io.hpp"
 #include "semcollapse/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   try {
-    const semcollapse::PointCloud cloud = semcollapse::detail::read_las_points("fuzz.las", bytes, {});
+    const semcollapse::PointCloud cloud = semcollapse::read_points_bytes("fuzz.las", bytes, {});
     semcollapse::validate(cloud);
   } catch (const semcollapse::InputError&) {
   }

@@ -5,18 +5,18 @@
 #include <cstdint>
 #include <string>
 
-#include "../native/src/io_detail.hpp"
+#include "semcollapse/io.hpp"
 #include "semcollapse/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   try {
-    const semcollapse::Mesh mesh = semcollapse::detail::read_ply_mesh("fuzz.ply", bytes);
+    const semcollapse::Mesh mesh = semcollapse::read_mesh_bytes("fuzz.ply", bytes);
     semcollapse::validate(mesh);
   } catch (const semcollapse::InputError&) {
   }
   try {
-    const semcollapse::PointCloud cloud = semcollapse::detail::read_ply_points("fuzz.ply", bytes, {});
+    const semcollapse::PointCloud cloud = semcollapse::read_points_bytes("fuzz.ply", bytes, {});
     semcollapse::validate(cloud);
   } catch (const semcollapse::InputError&) {
   }

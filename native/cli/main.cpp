@@ -405,7 +405,7 @@ int simplify(const std::vector<std::string>& argv) {
   if (args.output.empty()) throw UsageError("simplify needs -o OUT.ply");
   sc::Params params = from_command_line([&] { return sc::preset(args.preset); });
   for (const auto& apply : args.overrides) apply(params);
-  if (params.target_edges == 0 && params.target_ratio == 0 && !std::isfinite(params.max_cost))
+  if (!params.has_stopping_criterion())
     throw UsageError("simplify needs a stopping criterion: --edges N, --ratio X or --max-cost X");
   from_command_line([&] { params.validate(); });
   const sc::ClassTable classes = from_command_line([&] { return sc::ClassTable::named(args.classes); });

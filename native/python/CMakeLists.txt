@@ -4,7 +4,6 @@ set(PACKAGE_SOURCE_DIR "${PROJECT_SOURCE_DIR}/python/semcollapse")
 set(PACKAGE_BINARY_DIR "${CMAKE_BINARY_DIR}/python/semcollapse")
 
 pybind11_add_module(_core bindings.cpp)
-target_include_directories(_core PRIVATE "${PROJECT_SOURCE_DIR}/native/src")  # association, labeling
 target_link_libraries(_core PRIVATE semcollapse_core)
 target_compile_options(_core PRIVATE -Wall -Wextra)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PACKAGE_BINARY_DIR}")

@@ -17,12 +17,10 @@
 #include <tuple>
 #include <vector>
 
-#include "association.hpp"
 #include "semcollapse/classes.hpp"
 #include "semcollapse/errors.hpp"
 #include "semcollapse/gltf.hpp"
 #include "semcollapse/io.hpp"
-#include "labeling.hpp"
 #include "semcollapse/metrics.hpp"
 #include "semcollapse/params.hpp"
 #include "semcollapse/pipeline.hpp"
@@ -280,17 +278,12 @@ void bind_analysis(py::module_& m) {
       [](const Array<double>& vertices, const Array<int>& faces, const Array<double>& points,
          const Array<int>& labels, const std::string& occupancy, double min_occupancy, int unknown) {
         const LabelingOptions options{parse_enum<Occupancy>("occupancy", occupancy), min_occupancy, unknown};
-        Mesh mesh = make_mesh(vertices, faces);
-        PointCloud cloud = make_cloud(points, labels);
+        const Mesh mesh = make_mesh(vertices, faces);
+        const PointCloud cloud = make_cloud(points, labels);
         std::vector<int> face_labels;
         {
           py::gil_scoped_release release;
-          // Around a local origin, as simplify() does: keeps national-grid coordinates precise.
-          const Vec3 origin = bounding_box(mesh.vertices).centre();
-          translate(mesh.vertices, -origin);
-          translate(cloud.points, -origin);
-          const std::vector<int> point_face = associate(TriangleIndex(mesh.vertices, mesh.faces), cloud.points);
-          face_labels = label_faces(mesh, point_face, cloud.labels, options);
+          face_labels = label_faces(mesh, cloud, options);
         }
         return Array<int>(static_cast<py::ssize_t>(face_labels.size()), face_labels.data());
       },
@@ -316,10 +309,19 @@ void bind_analysis(py::module_& m) {
       py::arg("original_vertices"), py::arg("original_faces"), py::arg("points"), py::arg("labels"),
       py::arg("result_vertices"), py::arg("result_faces"), py::arg("result_face_labels"), py::arg("samples"),
       py::arg("seed"), py::arg("unknown"));
+
+  m.def(
+      "check_overlap",
+      [](const Array<double>& vertices, const Array<int>& faces, const Array<double>& points) {
+        check_overlap(make_mesh(vertices, faces), to_points(points, "points"));
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("points"));
 }
 
 /// Reading and writing PLY and LAS files.
 void bind_io(py::module_& m) {
+  m.def("label_property_names", &label_property_names);
+  m.def("instance_property_names", &instance_property_names);
   m.def(
       "read_mesh",
       [](const std::string& path) {

@@ -10,10 +10,10 @@
 
 #include <Eigen/Geometry>  // cross(), used by geometry.hpp
 
-#include "adjacency.hpp"
-#include "association.hpp"
+#include "mesh/adjacency.hpp"
+#include "mesh/association.hpp"
 #include "semcollapse/errors.hpp"
-#include "geometry.hpp"
+#include "mesh/geometry.hpp"
 
 namespace semcollapse {
 

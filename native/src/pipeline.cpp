@@ -5,14 +5,14 @@
 #include <map>
 #include <random>
 
-#include "association.hpp"
-#include "collapse.hpp"
-#include "division.hpp"
-#include "edge_points.hpp"
-#include "label_support.hpp"
+#include "mesh/association.hpp"
+#include "collapse/loop.hpp"
+#include "division/division.hpp"
+#include "cloud/edge_points.hpp"
+#include "cloud/label_support.hpp"
 #include "semcollapse/errors.hpp"
-#include "labeling.hpp"
-#include "trimesh.hpp"
+#include "labels/final_labels.hpp"
+#include "mesh/trimesh.hpp"
 
 namespace semcollapse {
 
@@ -30,20 +30,6 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
-
-/// A cloud in another coordinate system than the mesh would silently label
-/// everything from a few border faces: refuse it.
-void check_overlap(const Mesh& mesh, const std::vector<Vec3>& points) {
-  const BoundingBox box = bounding_box(mesh);
-  const Vec3 margin = Vec3::Constant(0.05 * box.diagonal());
-  std::size_t near = 0;
-  for (const Vec3& p : points)
-    near += (p.array() >= (box.lo - margin).array()).all() && (p.array() <= (box.hi + margin).array()).all();
-  if (2 * near < points.size())
-    throw InputError("only " + std::to_string(100 * near / points.size()) +
-                     "% of the points lie within the mesh's bounding box: the point cloud does not overlap "
-                     "the mesh (different coordinate systems?)");
-}
 
 /// Each value replaced by its rank among the distinct values. The order is kept, so
 /// ties break alike; and the collapse's markers for faces without a label, which are
@@ -172,6 +158,29 @@ Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, co
 }
 
 }  // namespace
+
+void check_overlap(const Mesh& mesh, const std::vector<Vec3>& points) {
+  const BoundingBox box = bounding_box(mesh);
+  const Vec3 margin = Vec3::Constant(0.05 * box.diagonal());
+  std::size_t near = 0;
+  for (const Vec3& p : points)
+    near += (p.array() >= (box.lo - margin).array()).all() && (p.array() <= (box.hi + margin).array()).all();
+  if (2 * near < points.size())
+    throw InputError("only " + std::to_string(100 * near / points.size()) +
+                     "% of the points lie within the mesh's bounding box: the point cloud does not overlap "
+                     "the mesh (different coordinate systems?)");
+}
+
+std::vector<int> label_faces(const Mesh& input, const PointCloud& cloud, const LabelingOptions& options) {
+  Mesh mesh;
+  mesh.vertices = input.vertices;
+  mesh.faces = input.faces;
+  const Vec3 origin = bounding_box(mesh.vertices).centre();
+  translate(mesh.vertices, -origin);
+  std::vector<Vec3> points = cloud.points;
+  translate(points, -origin);
+  return label_faces(mesh, associate(TriangleIndex(mesh.vertices, mesh.faces), points), cloud.labels, options);
+}
 
 Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress,
                 const std::vector<char>& locked) {

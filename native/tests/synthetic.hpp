@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "density.hpp"
-#include "geometry.hpp"
+#include "labels/density.hpp"
+#include "mesh/geometry.hpp"
 #include "semcollapse/mesh.hpp"
 
 namespace semcollapse::test {

@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <new>
 
-#include "association.hpp"
-#include "collapse_cost.hpp"
-#include "legality.hpp"
-#include "star.hpp"
+#include "mesh/association.hpp"
+#include "collapse/cost.hpp"
+#include "collapse/legality.hpp"
+#include "collapse/star.hpp"
 #include "synthetic.hpp"
 
 namespace {

@@ -4,9 +4,9 @@
 #include <limits>
 #include <random>
 
-#include "association.hpp"
+#include "mesh/association.hpp"
 #include "semcollapse/errors.hpp"
-#include "geometry.hpp"
+#include "mesh/geometry.hpp"
 
 using namespace semcollapse;
 

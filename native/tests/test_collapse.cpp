@@ -3,8 +3,8 @@
 
 #include <map>
 
-#include "collapse.hpp"
-#include "geometry.hpp"
+#include "collapse/loop.hpp"
+#include "mesh/geometry.hpp"
 #include "semcollapse/metrics.hpp"
 #include "synthetic.hpp"
 

@@ -1,12 +1,12 @@
 // The collapse cost (eq. 13) of placements around one edge of a flat grid.
 #include <gtest/gtest.h>
 
-#include "association.hpp"
-#include "collapse_cost.hpp"
-#include "legality.hpp"
-#include "placement.hpp"
+#include "mesh/association.hpp"
+#include "collapse/cost.hpp"
+#include "collapse/legality.hpp"
+#include "collapse/placement.hpp"
 #include "semcollapse/params.hpp"
-#include "star.hpp"
+#include "collapse/star.hpp"
 #include "synthetic.hpp"
 
 using namespace semcollapse;
@@ -131,7 +131,8 @@ TEST(CollapseCost, ADenseStarIsCostedOnABoundedSampleThatStandsForAllItsPoints) 
   // The star as it is: every point 0.01 over its face, the mislabeled ones those of the faces across x = 1.6.
   EXPECT_NEAR(scratch.before.sq_distance, static_cast<double>(n) * 1e-4, 1e-9 * static_cast<double>(n));
   int mislabeled = 0;
-  for (auto f : star.faces) mislabeled += dense.labeled.mislabeled(f);
+  for (auto f : star.faces)
+    for (int p : dense.labeled.points(f)) mislabeled += dense.labeled.values()[p] != dense.labeled.label(f);
   ASSERT_GT(mislabeled, 1000);
   EXPECT_NEAR(scratch.before.mislabeled, mislabeled, 0.01 * static_cast<double>(n));
 
@@ -161,10 +162,8 @@ TEST(Placement, TheLabelPlanesOfADenseStarTrainOnTheCostedSample) {
   const Placement placement(dense.mesh, &dense.labeled, svm_points, params);
   const std::vector<char> unlocked;  // Legality keeps a reference to the locks
   const Legality legality(dense.mesh, params, unlocked);
-  const CollapseCost cost(dense.mesh, &dense.labeled, params);
   PlacementScratch scratch;
-  CostScratch cost_scratch;
-  placement.place(star, legality, cost, scratch, cost_scratch);
+  placement.propose(star, legality, scratch);
   EXPECT_EQ(placement.svm_fits(), 1u);
   EXPECT_EQ(placement.direct_searches(), 1u);
   EXPECT_GT(scratch.svm_key.size(), CostedPoints::kMax / 2);

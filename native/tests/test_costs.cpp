@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "geometry.hpp"
-#include "point_costs.hpp"
+#include "mesh/geometry.hpp"
+#include "collapse/point_costs.hpp"
 
 using namespace semcollapse;
 

@@ -2,10 +2,10 @@
 // use of it (LabelRule): walls seen edge-on, holes, flight strips, uniform samples.
 #include <gtest/gtest.h>
 
-#include "density.hpp"
-#include "geometry.hpp"
-#include "labeled_faces.hpp"
-#include "labeling.hpp"
+#include "labels/density.hpp"
+#include "mesh/geometry.hpp"
+#include "labels/face_state.hpp"
+#include "labels/final_labels.hpp"
 #include "synthetic.hpp"
 
 using namespace semcollapse;

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "direct_search.hpp"
+#include "planes/direct_search.hpp"
 
 using namespace semcollapse;
 

@@ -5,9 +5,9 @@
 #include <limits>
 #include <random>
 
-#include "division.hpp"
+#include "division/division.hpp"
 #include "semcollapse/errors.hpp"
-#include "geometry.hpp"
+#include "mesh/geometry.hpp"
 
 using namespace semcollapse;
 

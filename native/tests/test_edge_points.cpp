@@ -4,7 +4,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "edge_points.hpp"
+#include "cloud/edge_points.hpp"
 
 using namespace semcollapse;
 

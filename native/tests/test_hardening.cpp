@@ -16,9 +16,9 @@
 
 #include <omp.h>
 
-#include "association.hpp"
-#include "direct_search.hpp"
-#include "trimesh.hpp"
+#include "mesh/association.hpp"
+#include "planes/direct_search.hpp"
+#include "mesh/trimesh.hpp"
 #include "semcollapse/errors.hpp"
 #include "semcollapse/io.hpp"
 #include "semcollapse/metrics.hpp"

@@ -4,7 +4,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "label_support.hpp"
+#include "cloud/label_support.hpp"
 #include "semcollapse/errors.hpp"
 #include "semcollapse/pipeline.hpp"
 #include "synthetic.hpp"

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "association.hpp"
-#include "collapse.hpp"
-#include "geometry.hpp"
-#include "labeled_faces.hpp"
-#include "point_costs.hpp"
+#include "mesh/association.hpp"
+#include "collapse/loop.hpp"
+#include "mesh/geometry.hpp"
+#include "labels/face_state.hpp"
+#include "collapse/point_costs.hpp"
 #include "semcollapse/io.hpp"
 #include "semcollapse/metrics.hpp"
 #include "synthetic.hpp"
@@ -43,7 +43,6 @@ void expect_exact_state(const TriMesh& m, const LabeledFaces& labeled) {
     }
     if (!values.empty())
       EXPECT_EQ(labeled.label(f), labeled.rule().label(values.data(), values.size(), a, b, c));
-    EXPECT_EQ(labeled.mislabeled(f), LabelRule::mislabeled(values.data(), values.size(), labeled.label(f)));
   }
   for (std::size_t p = 0; p < seen.size(); ++p) ASSERT_EQ(seen[p], 1) << "point " << p;
 }

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "adjacency.hpp"
+#include "mesh/adjacency.hpp"
 #include "semcollapse/errors.hpp"
-#include "labeling.hpp"
+#include "labels/final_labels.hpp"
 
 using namespace semcollapse;
 

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <string>
 
-#include "association.hpp"
+#include "mesh/association.hpp"
 #include "semcollapse/errors.hpp"
 #include "semcollapse/io.hpp"
-#include "labeling.hpp"
+#include "labels/final_labels.hpp"
 #include "semcollapse/metrics.hpp"
 
 using namespace semcollapse;

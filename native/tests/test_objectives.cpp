@@ -1,8 +1,8 @@
 // Each placement objective's rows on configurations checked by hand.
 #include <gtest/gtest.h>
 
-#include "geometry.hpp"
-#include "objectives.hpp"
+#include "mesh/geometry.hpp"
+#include "collapse/objectives.hpp"
 
 using namespace semcollapse;
 

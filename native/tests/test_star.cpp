@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <set>
 
-#include "star.hpp"
+#include "collapse/star.hpp"
 #include "synthetic.hpp"
 
 using namespace semcollapse;

@@ -5,7 +5,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "svm.hpp"
+#include "libsvm_reference.hpp"
+#include "planes/svm.hpp"
 
 using namespace semcollapse;
 

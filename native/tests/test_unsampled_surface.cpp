@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "synthetic.hpp"
-#include "trimesh.hpp"
-#include "unsampled_surface.hpp"
+#include "mesh/trimesh.hpp"
+#include "collapse/unsampled_surface.hpp"
 
 using namespace semcollapse;
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "worker_pool.hpp"
+#include "base/worker_pool.hpp"
 
 using namespace semcollapse;
 

@@ -15,10 +15,11 @@ Long calls release the GIL. Bad input raises ValueError with a message naming th
 """
 
 from . import _core
-from ._analysis import Metrics, evaluate, label_faces
+from ._analysis import Metrics, check_overlap, evaluate, label_faces
 from ._classes import ClassTable
 from ._gltf import tileset_path, write_gltf, write_tileset
-from ._io import Mesh, PointCloud, read_mesh, read_points, write_mesh, write_points
+from ._io import (Mesh, PointCloud, instance_property_names, label_property_names, read_mesh, read_points, write_mesh,
+                  write_points)
 from ._params import Params, preset_description, preset_names
 from ._pipeline import CancelToken, Cancelled, Result, RunStats, simplify
 from ._tiles import TiledResult, TileStats, simplify_tiled
@@ -38,8 +39,11 @@ __all__ = [
     "TileStats",
     "TiledResult",
     "__version__",
+    "check_overlap",
     "evaluate",
+    "instance_property_names",
     "label_faces",
+    "label_property_names",
     "preset_description",
     "preset_names",
     "read_mesh",

@@ -87,3 +87,12 @@ def evaluate(original_vertices: Any, original_faces: Any, points: Any, labels: A
     unknown = _arrays.integer("unknown", unknown, -2**31)
     return Metrics(**_core.evaluate(original_vertices, original_faces, points, labels, result_vertices,
                                     result_faces, result_face_labels, samples, seed, unknown))
+
+
+def check_overlap(vertices: Any, faces: Any, points: Any) -> None:
+    """Raises ValueError unless at least half the points lie within the bounding box of the
+    mesh's faces grown by 5 % of its diagonal: the rule simplify() applies, for callers that
+    check their inputs first (a cloud in another coordinate system than the mesh)."""
+    vertices = _arrays.coordinates("vertices", vertices)
+    faces = _arrays.faces("faces", faces, len(vertices))
+    _core.check_overlap(vertices, faces, _arrays.coordinates("points", points))

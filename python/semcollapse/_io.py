@@ -61,6 +61,16 @@ def _existing(path: PathLike) -> str:
     return path
 
 
+def label_property_names() -> tuple[str, ...]:
+    """The point properties read as labels when none is named, by priority (case-insensitive)."""
+    return tuple(_core.label_property_names())
+
+
+def instance_property_names() -> tuple[str, ...]:
+    """The point properties read as instances when none is named, by priority (case-insensitive)."""
+    return tuple(_core.instance_property_names())
+
+
 def read_mesh(path: PathLike) -> Mesh:
     """Reads a PLY triangle mesh (ascii or binary; polygons are fan-triangulated).
 

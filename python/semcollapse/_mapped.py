@@ -13,14 +13,16 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from . import _core
+
 _PLY_SCALARS = {
     "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
     "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
     "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
 }
-# Point label and instance properties by priority, as the core's reader picks them.
-_LABEL_NAMES = ("label", "p:label", "scalar_label", "classification", "scalar_classification", "class", "semantic")
-_INSTANCE_NAMES = ("instance", "instance_id", "scalar_instance", "object", "object_id")
+# Point label and instance properties by priority: the core reader's own list.
+_LABEL_NAMES = tuple(_core.label_property_names())
+_INSTANCE_NAMES = tuple(_core.instance_property_names())
 _MAX_HEADER = 1 << 16
 
 

@@ -6,7 +6,8 @@ import subprocess
 import semcollapse as sc
 
 PUBLIC = {"CancelToken", "Cancelled", "ClassTable", "Mesh", "Metrics", "Params", "PointCloud", "Result", "RunStats",
-          "TileStats", "TiledResult", "__version__", "evaluate", "label_faces", "preset_description", "preset_names",
+          "TileStats", "TiledResult", "__version__", "check_overlap", "evaluate", "instance_property_names",
+          "label_faces", "label_property_names", "preset_description", "preset_names",
           "read_mesh", "read_points", "simplify", "simplify_tiled", "tileset_path", "write_gltf", "write_mesh",
           "write_points", "write_tileset"}
 

@@ -160,3 +160,24 @@ def test_simplify_accepts_the_same_conversions():
                          scene.points.tolist(), scene.labels.astype(np.uint8), target_edges=40, params=FAST)
     for name in ("vertices", "faces", "face_labels"):
         np.testing.assert_array_equal(getattr(result, name), getattr(expected, name))
+
+
+def test_check_overlap_is_the_rule_simplify_applies():
+    scene = make_plane()
+    sc.check_overlap(scene.vertices, scene.faces, scene.points)  # the scene's own cloud overlaps
+    with pytest.raises(ValueError, match="does not overlap the mesh"):
+        sc.check_overlap(scene.vertices, scene.faces, scene.points + 1000)
+    with pytest.raises(ValueError, match="does not overlap the mesh"):
+        sc.simplify(scene.vertices, scene.faces, scene.points + 1000, scene.labels, target_edges=100, params=FAST)
+
+
+def test_property_names_are_what_the_reader_detects(tmp_path):
+    labels = sc.label_property_names()
+    assert labels[0] == "label" and "classification" in labels
+    assert sc.instance_property_names()[0] == "instance"
+    # A cloud whose only candidate is the last name of the list is read by it.
+    path = tmp_path / "points.ply"
+    header = f"ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double z\n" \
+             f"property int {labels[-1]}\nend_header\n0 0 0 7\n"
+    path.write_text(header)
+    assert sc.read_points(path).labels.tolist() == [7]

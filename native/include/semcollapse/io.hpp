@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "classes.hpp"
 #include "mesh.hpp"
@@ -14,6 +15,11 @@ struct PointReadOptions {
   std::string instance_property;  ///< empty: auto-detect, none when nothing matches
 };
 
+/// The point properties read as labels (and as instances) when none is named, by priority,
+/// matched case-insensitively: the one list the readers, the Python package and the add-on use.
+const std::vector<std::string>& label_property_names();
+const std::vector<std::string>& instance_property_names();
+
 /// Triangle mesh from PLY (ascii, binary little/big endian; float or double
 /// coordinates; polygons fan-triangulated). Face properties `label` and
 /// `instance`, when present, are read into face_labels / face_instances.
@@ -22,6 +28,11 @@ Mesh read_mesh(const std::string& path);
 /// Labeled point cloud from PLY (vertex element) or LAS 1.0-1.4 (by content, not
 /// extension). LAZ is rejected with a message naming the Python reader (semcollapse.read_points).
 PointCloud read_points(const std::string& path, const PointReadOptions& options = {});
+
+/// read_mesh and read_points on a file's whole content `bytes` (`path` names it in
+/// messages), for callers that hold the bytes already, such as the fuzz targets.
+Mesh read_mesh_bytes(const std::string& path, const std::string& bytes);
+PointCloud read_points_bytes(const std::string& path, const std::string& bytes, const PointReadOptions& options = {});
 
 /// Throws InputError when writing `path` would fail for a reason known in advance:
 /// its directory is missing or read-only, its name too long, it is a directory,

@@ -51,6 +51,8 @@ struct Params {
 
   /// Throws InputError naming the first out-of-range value.
   void validate() const;
+  /// Whether the run knows when to stop: target_edges, target_ratio or a finite max_cost.
+  bool has_stopping_criterion() const;
 };
 
 /// Where a parameter is shown: its command-line --help section and panel group.

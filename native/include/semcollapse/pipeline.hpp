@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mesh.hpp"
 #include "params.hpp"
@@ -41,5 +42,21 @@ struct Result {
 /// nor split, so neighbouring tiles still fit together.
 Result simplify(const Mesh& mesh, const PointCloud& cloud, const Params& params,
                 Progress* progress = nullptr, const std::vector<char>& locked = {});
+
+struct LabelingOptions {
+  Occupancy occupancy = Occupancy::Auto;  ///< how a face's expected point count is found
+  double min_occupancy = 0.1;  ///< share of the expected point count below which a face is unknown
+  int unknown = -1;
+};
+
+/// The label of each face of `mesh` from the cloud's labels as simplify() labels its result
+/// (section 7): every point to its nearest face, then the majority and occupancy rule with
+/// the neighbour fill. Works around a local origin, so national-grid coordinates stay exact.
+std::vector<int> label_faces(const Mesh& mesh, const PointCloud& cloud, const LabelingOptions& options);
+
+/// Throws InputError unless at least half the points lie within the bounding box of the mesh's faces
+/// grown by 5 % of its diagonal: a cloud in another coordinate system than the mesh would
+/// silently label everything from a few border faces. simplify() applies it.
+void check_overlap(const Mesh& mesh, const std::vector<Vec3>& points);
 
 }  // namespace semcollapse
