@@ -200,6 +200,15 @@ void bind_classes(py::module_& m) {
       .def_static("asprs", &ClassTable::asprs)
       .def_static("sum", &ClassTable::sum)
       .def_static("named", &ClassTable::named, py::arg("name"))
+      .def_static("from_json", &ClassTable::from_json, py::arg("path"))
+      .def_static("load", &ClassTable::load, py::arg("name_or_path"))
+      .def_static("standard_tables",
+                  [] {
+                    py::list tables;
+                    for (const StandardClassTable& t : standard_class_tables())
+                      tables.append(py::make_tuple(t.name, t.title, t.description));
+                    return tables;
+                  })
       .def(
           "lookup",
           [](const ClassTable& t, int id) {
@@ -406,6 +415,10 @@ void bind_gltf(py::module_& m) {
       py::arg("face_label_share"), py::arg("face_point_counts"), py::arg("classes"), py::arg("origin"),
       py::arg("crs"), py::arg("to_ecef"));
 
+}
+
+/// 3D Tiles, and the metadata a glTF writer of one's own needs.
+void bind_tiles(py::module_& m) {
   m.def("tileset_path", &tileset_path, py::arg("glb_path"));
 
   m.def(
@@ -471,4 +484,5 @@ PYBIND11_MODULE(_core, m) {
   bind_analysis(m);
   bind_io(m);
   bind_gltf(m);
+  bind_tiles(m);
 }

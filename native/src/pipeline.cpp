@@ -129,6 +129,37 @@ void divide(TriMesh& tri, LabeledFaces& labeled, const Params& params, const std
   stats.mixed_faces_left = division.mixed_faces_left;
 }
 
+/// What the mesh follows (division, costs, SVM planes, the collapse's labels): the
+/// boundary values where the neighbourhood supports them; `svm_points` flags the points the
+/// label planes train on. The final labels and the metrics keep the labels as given.
+std::vector<int> followed_values(const PointCloud& points, const Params& params, std::vector<char>& svm_points,
+                                 RunStats& stats) {
+  std::vector<int> values = boundary_values(points.labels, points.instances, params.boundaries);
+  if (params.use_point_cloud) {
+    if (params.label_support > 0 || params.edge_points) {
+      const Neighbourhoods neighbourhoods(points.points, params.edge_point_neighbours, params.threads);
+      values = supported_values(neighbourhoods, values, params.label_support, &stats.unsupported_labels);
+      if (params.edge_points) svm_points = find_edge_points(neighbourhoods, values);
+    }
+    if (!params.edge_points) svm_points.assign(points.points.size(), 1);
+  }
+  return values;
+}
+
+/// Each point to its nearest face of `mesh`; the points' feet kept when the cloud lies off
+/// the surface (Params::surface_distances).
+void associate_points(const Mesh& mesh, const PointCloud& points, const Params& params, LabeledFaces& labeled,
+                      RunStats& stats) {
+  std::vector<Vec3> feet;
+  labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads,
+                           params.surface_distances ? &feet : nullptr));
+  if (params.surface_distances) {
+    stats.cloud_offset = median_offset(points.points, feet);
+    stats.surface_distances = stats.cloud_offset > kOffSurface * mean_edge_length(mesh);
+    if (stats.surface_distances) labeled.set_feet(std::move(feet));
+  }
+}
+
 /// The indexed result with its final labels from an exact association of every
 /// point to it (section 7), back in the input frame.
 Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, const Mesh& input, const Vec3& origin,
@@ -205,30 +236,10 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   const std::vector<char> locks = vertex_locks(tri, input_vertex, locked, params.lock_border);
 
   progress->set(Phase::Association, 0);
-  // What the mesh follows (division, costs, SVM planes, the collapse's labels): the
-  // boundary values where the neighbourhood supports them. The final labels and the
-  // metrics keep the labels as given.
-  std::vector<int> values = boundary_values(points.labels, points.instances, params.boundaries);
   std::vector<char> svm_points;
-  if (params.use_point_cloud) {
-    if (params.label_support > 0 || params.edge_points) {
-      const Neighbourhoods neighbourhoods(points.points, params.edge_point_neighbours, params.threads);
-      values = supported_values(neighbourhoods, values, params.label_support, &stats.unsupported_labels);
-      if (params.edge_points) svm_points = find_edge_points(neighbourhoods, values);
-    }
-    if (!params.edge_points) svm_points.assign(points.points.size(), 1);
-  }
+  const std::vector<int> values = followed_values(points, params, svm_points, stats);
   LabeledFaces labeled(points.points, values);
-  if (params.use_point_cloud) {
-    std::vector<Vec3> feet;
-    labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads,
-                             params.surface_distances ? &feet : nullptr));
-    if (params.surface_distances) {
-      stats.cloud_offset = median_offset(points.points, feet);
-      stats.surface_distances = stats.cloud_offset > kOffSurface * mean_edge_length(mesh);
-      if (stats.surface_distances) labeled.set_feet(std::move(feet));
-    }
-  }
+  if (params.use_point_cloud) associate_points(mesh, points, params, labeled, stats);
   stats.seconds_association = clock.lap();
   progress->check();
 

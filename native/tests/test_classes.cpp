@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <string>
 
 #include "semcollapse/classes.hpp"
 #include "semcollapse/errors.hpp"
@@ -75,4 +77,37 @@ TEST(ClassTable, CustomTableTakesPrecedence) {
   EXPECT_EQ(table.lookup(-1).name, "void");
   EXPECT_EQ(table.lookup(4).rgb, (std::array<std::uint8_t, 3>{0, 200, 0}));
   EXPECT_EQ(table.lookup(5).name, "class 5");
+}
+
+TEST(ClassTable, StandardTablesAreTheNamedOnes) {
+  ASSERT_EQ(standard_class_tables().size(), 3u);
+  for (const StandardClassTable& table : standard_class_tables()) {
+    EXPECT_FALSE(table.title.empty());
+    EXPECT_FALSE(table.description.empty());
+    EXPECT_EQ(ClassTable::named(table.name).classes().size(), ClassTable::load(table.name).classes().size());
+  }
+}
+
+TEST(ClassTable, LoadsAJsonTable) {
+  const std::string path = testing::TempDir() + "semcollapse_classes.json";
+  {
+    std::ofstream out(path);
+    out << R"([{"id": 3, "name": "roof", "color": [200, 40, 30]}, {"id": -2, "name": "water", "color": "#1E90ff"}])";
+  }
+  const ClassTable table = ClassTable::load(path);
+  ASSERT_EQ(table.classes().size(), 2u);
+  EXPECT_EQ(table.lookup(3).name, "roof");
+  EXPECT_EQ(table.lookup(-2).rgb, (std::array<std::uint8_t, 3>{30, 144, 255}));
+  {
+    std::ofstream out(path);
+    out << R"([{"id": 1, "name": "a", "color": [1, 2, 3]}, {"id": 1, "name": "b", "color": [1, 2, 3]}])";
+  }
+  try {
+    ClassTable::load(path);
+    FAIL() << "a duplicate id is refused";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()), path + ": entry 1: id 1 appears twice");
+  }
+  EXPECT_THROW(ClassTable::load(testing::TempDir() + "absent.json"), InputError);
+  EXPECT_THROW(ClassTable::load("asprs2"), InputError);
 }

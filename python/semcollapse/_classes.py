@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import re
 from collections.abc import Mapping
@@ -15,7 +14,6 @@ Color = Union[Sequence[int], str]
 """[r, g, b] with integers 0-255, or "#rrggbb"."""
 
 _HEX = re.compile(r"#[0-9a-fA-F]{6}")
-_KEYS = {"id", "name", "color"}
 _INT32_MAX = 2**31 - 1
 
 
@@ -89,30 +87,23 @@ class ClassTable:
 
         Raises OSError when the file cannot be read and ValueError, naming the file and
         the entry, for anything else wrong (syntax, missing or unknown keys, duplicate ids).
+        The core reads it: the command line's --classes FILE.json gives the same table.
         """
         path = os.fspath(path)
-        with open(path, encoding="utf-8") as file:
-            try:
-                document = json.load(file)
-            except json.JSONDecodeError as error:
-                raise ValueError(f"{path}: not valid JSON ({error})") from None
-        if not isinstance(document, list):
-            raise ValueError(f"{path}: expected a JSON list of classes, got {type(document).__name__}")
-        entries: dict[int, tuple[str, RGB]] = {}
-        for index, entry in enumerate(document):
-            where = f"{path}: entry {index}"
-            if not isinstance(entry, dict):
-                raise ValueError(f"{where}: expected an object with id, name and color, got {entry!r}")
-            missing, unknown = _KEYS - set(entry), set(entry) - _KEYS
-            if missing:
-                raise ValueError(f"{where}: missing {', '.join(sorted(missing))}")
-            if unknown:
-                raise ValueError(f"{where}: unknown key {', '.join(sorted(unknown))} (expected id, name, color)")
-            class_id = _id(where, entry["id"])
-            if class_id in entries:
-                raise ValueError(f"{where}: id {class_id} appears twice")
-            entries[class_id] = (_name(where, entry["name"]), _color(where, entry["color"]))
-        return cls._wrap(_core.ClassTable(entries))
+        with open(path, "rb"):  # OSError (FileNotFoundError, PermissionError, ...) as Python names it
+            pass
+        return cls._wrap(_core.ClassTable.from_json(path))
+
+    @classmethod
+    def load(cls, name_or_path: str | os.PathLike[str]) -> ClassTable:
+        """named() for a table's name ("asprs", "sum", "generic"), from_json() for a path ending in .json."""
+        name_or_path = os.fspath(name_or_path)
+        return cls.from_json(name_or_path) if name_or_path.endswith(".json") else cls.named(name_or_path)
+
+    @staticmethod
+    def standard_tables() -> list[tuple[str, str, str]]:
+        """(name, title, description) of each table named() knows, in the order a menu shows them."""
+        return [(name, title, text) for name, title, text in _core.ClassTable.standard_tables()]
 
     def lookup(self, id: int) -> tuple[str, RGB]:
         """(name, (r, g, b)) of a class id."""

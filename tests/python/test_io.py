@@ -199,3 +199,13 @@ def test_class_table_from_mapping():
     assert table.items() == [(1, "grass", (0, 255, 0)), (2, "stone", (90, 90, 90))]
     with pytest.raises(ValueError, match="class 2: color"):
         sc.ClassTable({2: ("stone", (90, 90))})
+
+
+def test_class_table_load_takes_a_name_or_a_json_file(tmp_path):
+    path = write_json(tmp_path, [{"id": 3, "name": "roof", "color": [200, 40, 30]}])
+    assert sc.ClassTable.load(path).items() == sc.ClassTable.from_json(path).items() == [(3, "roof", (200, 40, 30))]
+    assert sc.ClassTable.load("sum").items() == sc.ClassTable.sum().items()
+    names = [name for name, _, _ in sc.ClassTable.standard_tables()]
+    assert names == ["asprs", "sum", "generic"]
+    with pytest.raises(ValueError, match="unknown class table"):
+        sc.ClassTable.load("roofs")

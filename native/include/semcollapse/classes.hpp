@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace semcollapse {
 
@@ -25,9 +26,21 @@ class ClassTable {
   static ClassTable sum();    ///< SUM Helsinki semantic urban mesh classes
   /// "asprs", "sum" or "generic" (no names, generated colours); InputError otherwise.
   static ClassTable named(const std::string& name);
+  /// A table from a JSON file: a list of {"id": int, "name": str, "color": [r, g, b] or
+  /// "#rrggbb"}. InputError naming the file and the entry for anything wrong.
+  static ClassTable from_json(const std::string& path);
+  /// named() for a table's name, from_json() for a path ending in ".json".
+  static ClassTable load(const std::string& name_or_path);
 
  private:
   std::map<int, ClassInfo> classes_;
 };
+
+/// A table ClassTable::named knows: its name, a title and a line saying what it holds.
+struct StandardClassTable {
+  std::string name, title, description;
+};
+/// The tables ClassTable::named knows, in the order a menu shows them.
+const std::vector<StandardClassTable>& standard_class_tables();
 
 }  // namespace semcollapse

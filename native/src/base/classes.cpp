@@ -1,9 +1,10 @@
-// Class tables: the ASPRS LAS and SUM Helsinki classes, and generated entries
-// for ids a table does not name.
+// Class tables: the standard tables (base/classes.def), and generated entries for ids
+// a table does not name. Reading a table from JSON is the I/O layer's (io/class_table.cpp).
 #include "semcollapse/classes.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "semcollapse/errors.hpp"
 
@@ -25,7 +26,35 @@ std::array<std::uint8_t, 3> generated_colour(int id) {
   return {channel(5), channel(3), channel(1)};
 }
 
+struct Row {
+  std::string_view table;
+  int id;
+  const char* name;
+  std::array<std::uint8_t, 3> rgb;
+};
+
+constexpr Row kRows[] = {
+#define SEMCOLLAPSE_CLASS(table, id, name, r, g, b) {#table, id, name, {r, g, b}},
+#include "base/classes.def"
+#undef SEMCOLLAPSE_CLASS
+};
+
+ClassTable standard(std::string_view table) {
+  std::map<int, ClassInfo> classes;
+  for (const Row& row : kRows)
+    if (row.table == table) classes.emplace(row.id, ClassInfo{row.name, row.rgb});
+  return ClassTable(std::move(classes));
+}
+
 }  // namespace
+
+const std::vector<StandardClassTable>& standard_class_tables() {
+  static const std::vector<StandardClassTable> tables = {
+      {"asprs", "ASPRS", "ASPRS LAS 1.4 standard classes (2 ground, 6 building, ...)"},
+      {"sum", "SUM", "SUM Helsinki semantic urban mesh classes"},
+      {"generic", "Generic", "Generated names and colours"}};
+  return tables;
+}
 
 ClassInfo ClassTable::lookup(int id) const {
   const auto found = classes_.find(id);
@@ -34,44 +63,15 @@ ClassInfo ClassTable::lookup(int id) const {
   return {"class " + std::to_string(id), generated_colour(id)};
 }
 
-ClassTable ClassTable::asprs() {
-  return ClassTable({{0, {"never classified", {200, 200, 200}}},
-                     {1, {"unclassified", {160, 160, 160}}},
-                     {2, {"ground", {170, 110, 60}}},
-                     {3, {"low vegetation", {170, 230, 120}}},
-                     {4, {"medium vegetation", {80, 190, 60}}},
-                     {5, {"high vegetation", {20, 120, 30}}},
-                     {6, {"building", {220, 60, 50}}},
-                     {7, {"low point (noise)", {255, 0, 255}}},
-                     {8, {"model key-point (reserved)", {255, 200, 0}}},
-                     {9, {"water", {40, 110, 230}}},
-                     {10, {"rail", {120, 70, 140}}},
-                     {11, {"road surface", {90, 90, 90}}},
-                     {12, {"overlap (reserved)", {255, 230, 150}}},
-                     {13, {"wire guard (shield)", {240, 240, 0}}},
-                     {14, {"wire conductor (phase)", {255, 150, 0}}},
-                     {15, {"transmission tower", {140, 40, 40}}},
-                     {16, {"wire-structure connector", {0, 200, 200}}},
-                     {17, {"bridge deck", {150, 120, 200}}},
-                     {18, {"high noise", {255, 100, 180}}}});
-}
+ClassTable ClassTable::asprs() { return standard("asprs"); }
 
-// The colours of the SUM dataset's own renderings.
-ClassTable ClassTable::sum() {
-  return ClassTable({{0, {"unclassified", {0, 0, 0}}},
-                     {1, {"terrain", {170, 85, 0}}},
-                     {2, {"high vegetation", {0, 255, 0}}},
-                     {3, {"building", {255, 255, 0}}},
-                     {4, {"water", {0, 255, 255}}},
-                     {5, {"car", {255, 0, 255}}},
-                     {6, {"boat", {0, 0, 153}}}});
-}
+ClassTable ClassTable::sum() { return standard("sum"); }
 
 ClassTable ClassTable::named(const std::string& name) {
   if (name == "asprs") return asprs();
   if (name == "sum") return sum();
   if (name == "generic") return ClassTable();
-  throw InputError("unknown class table '" + name + "' (expected asprs, sum or generic)");
+  throw InputError("unknown class table '" + name + "' (expected asprs, sum, generic or a .json file)");
 }
 
 }  // namespace semcollapse
