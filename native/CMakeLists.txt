@@ -24,7 +24,8 @@ target_link_libraries(semcollapse_core PRIVATE OpenMeshCore nanoflann::nanoflann
 target_compile_definitions(semcollapse_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(semcollapse_core PRIVATE -Wall -Wextra)
 
-add_executable(semcollapse cli/main.cpp cli/georef.cpp)
+add_executable(semcollapse cli/main.cpp cli/options.cpp cli/progress_display.cpp cli/io_report.cpp
+                           cli/simplify.cpp cli/evaluate.cpp cli/georef.cpp)
 target_link_libraries(semcollapse PRIVATE semcollapse_core CLI11::CLI11 ${CMAKE_DL_LIBS})
 # PROJ's header only: cli/georef.cpp loads the library when --crs asks for it.
 target_include_directories(semcollapse PRIVATE $<TARGET_PROPERTY:PROJ::proj,INTERFACE_INCLUDE_DIRECTORIES>)

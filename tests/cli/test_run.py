@@ -140,3 +140,22 @@ def test_explicit_options_override_the_preset(semcollapse, small_inputs, tmp_pat
         return int(summary(run.stdout, r"(\d+) SVM fits")[1])
     assert svm_fits("--preset", "complete") > 0
     assert svm_fits("--no-point-cloud", "--preset", "complete") == 0  # wherever --preset appears
+
+
+def test_a_json_class_table_colours_the_faces(semcollapse, small_inputs, tmp_path):
+    table = tmp_path / "classes.json"
+    table.write_text(json.dumps([{"id": 2, "name": "lawn", "color": [1, 2, 3]},
+                                 {"id": 6, "name": "house", "color": "#0a0b0c"}]))
+    out = tmp_path / "coloured.ply"
+    run = semcollapse("simplify", *small_inputs, "-o", out, "--ratio", "0.5", "--classes", table)
+    assert run.returncode == 0, run.stderr
+    faces = read_ply(out)["face"]
+    colours = {2: (1, 2, 3), 6: (10, 11, 12)}
+    assert set(faces["label"]) == {2, 6}
+    for face in faces:
+        assert (face["red"], face["green"], face["blue"]) == colours[face["label"]]
+    # A broken table is an input error naming the file (exit 1), not a usage error.
+    table.write_text("[{")
+    run = semcollapse("simplify", *small_inputs, "-o", tmp_path / "never.ply", "--ratio", "0.5", "--classes", table)
+    assert run.returncode == 1 and str(table) in run.stderr and "not valid JSON" in run.stderr
+    assert not (tmp_path / "never.ply").exists()

@@ -1,0 +1,176 @@
+// `semcollapse simplify`: a dense mesh guided by a labeled point cloud into a
+// structured mesh, written as PLY or glTF, with a summary and the metrics.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "commands.hpp"
+#include "georef.hpp"
+#include "io_report.hpp"
+#include "options.hpp"
+#include "progress_display.hpp"
+#include "semcollapse/classes.hpp"
+#include "semcollapse/errors.hpp"
+#include "semcollapse/gltf.hpp"
+#include "semcollapse/io.hpp"
+#include "semcollapse/metrics.hpp"
+#include "semcollapse/params.hpp"
+#include "semcollapse/pipeline.hpp"
+
+namespace semcollapse_cli {
+
+namespace {
+
+/// Fails before the long run rather than after it: the output is writable and is none of the inputs.
+void check_output(const std::string& output, const std::vector<std::string>& inputs) {
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec))
+      throw UsageError("the output '" + output + "' is the input '" + input + "'");
+  }
+  sc::check_output(output);
+}
+
+struct SimplifyArgs {
+  std::vector<std::string> files;
+  std::string output;
+  std::string preset = "complete";
+  Overrides overrides;  ///< explicit Params options
+  sc::PointReadOptions read;
+  std::string classes = "asprs";
+  std::string crs;  ///< of the coordinates; with a .glb output, also a 3D Tiles tileset
+  bool quiet = false, no_metrics = false;
+};
+
+std::string preset_list() {
+  std::string list;
+  for (const char* const* name = sc::preset_names(); *name; ++name) list += (list.empty() ? "" : ", ") + std::string(*name);
+  return list;
+}
+
+/// The options of a group that are not parameters, shown before its parameters.
+void add_other_options(CLI::App& app, sc::ParamGroup group, SimplifyArgs& a) {
+  const std::string title = sc::group_title(group);
+  if (group == sc::ParamGroup::PointCloud) {
+    app.add_option("--label-property", a.read.label_property, "point property holding the labels (default: auto-detect)")
+        ->option_text("NAME")->group(title);
+    app.add_option("--instance-property", a.read.instance_property,
+                   "point property holding the instance ids (default: auto-detect)")
+        ->option_text("NAME")->group(title);
+  }
+  if (group == sc::ParamGroup::Ablation)
+    app.add_option("--preset", a.preset, "start from a preset: " + preset_list() +
+                                           " (Table 1's rows; urban: beta and gamma / 1000 and occupancy poisson, for cities in metres); other options "
+                                           "override it")
+        ->option_text("NAME")->group(title);
+}
+
+void add_simplify_options(CLI::App& app, SimplifyArgs& a) {
+  const char* output = "Output";
+  app.add_option("-o, --output", a.output,
+                 "the structured mesh: binary PLY, or glTF with the classes for a .glb; written only when the run "
+                 "succeeds")
+      ->option_text("OUT.ply|OUT.glb")->group(output);
+  app.add_option("--crs", a.crs, "CRS of the coordinates, for a .glb: kept in it, plus OUT.tileset.json (3D Tiles)")
+      ->option_text("EPSG:2154")->group(output);
+  app.add_option("--classes", a.classes, "class table for the face colours: asprs, sum, generic or FILE.json [asprs]")
+      ->option_text("asprs|sum|generic|FILE.json")->group(output);
+  app.add_flag("--no-metrics", a.no_metrics, "skip evaluating the result against the input")->group(output);
+  app.add_flag("--quiet", a.quiet, "no progress and no summary, errors only")->group(output);
+  for (sc::ParamGroup group : sc::param_groups()) {
+    add_other_options(app, group, a);
+    for (const sc::ParamInfo& info : sc::param_table())
+      if (info.group == group) add_param_option(app, info, a.overrides);
+  }
+}
+
+const char* const kSimplifyUsage =
+    "usage: semcollapse simplify MESH POINTS -o OUT.ply|OUT.glb (--edges N | --ratio X | --max-cost X) [options]\n"
+    "\n"
+    "Simplifies the triangle mesh MESH (PLY) guided by the labeled point cloud POINTS (PLY or LAS)\n"
+    "into a structured mesh: one continuous mesh whose faces each carry one label (PLY face\n"
+    "properties label, instance when the points have instances, and a class colour) and whose\n"
+    "edges follow the label boundaries. Defaults, in brackets, are the paper's. The collapse cost\n"
+    "is C = alpha Cg + beta Cs + gamma Cc + delta Cp (eq. 13); the first stopping criterion reached\n"
+    "stops the run (at least one is needed).\n";
+
+void print_summary(const sc::Mesh& input, const sc::Result& result, const std::string& output, double seconds) {
+  const sc::RunStats& s = result.stats;
+  char times[160];
+  std::snprintf(times, sizeof times, "association %.2f, division %.2f, collapse %.2f, labeling %.2f, total %.2f",
+                s.seconds_association, s.seconds_division, s.seconds_collapse, s.seconds_labeling, seconds);
+  std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n"
+            << "support:   " << s.unsupported_labels << " point labels outvoted by their neighbours\n"
+            << "cloud:     " << s.cloud_offset << " median distance to the surface"
+            << (s.surface_distances ? ": Cg from the points' feet on it\n" : "\n")
+            << "division:  " << s.faces_after_division << " faces (" << s.faces_divided << " divided, "
+            << s.mixed_faces_left << " still mixed)\n"
+            << "output:    " << result.mesh.faces.size() << " faces, " << sc::count_edges(result.mesh) << " edges -> "
+            << output << "\n"
+            << "collapses: " << s.collapses << ", " << s.svm_fits
+            << " SVM fits, " << s.direct_searches << " direct searches\n"
+            << "stars:     at most " << s.largest_star_points << " points, " << s.thinned_stars
+            << " costed on a sample of them\n"
+            << "stopped:   " << s.stop_reason << "\n"
+            << "time (s):  " << times << "\n";
+}
+
+}  // namespace
+
+int simplify_command(const std::vector<std::string>& argv) {
+  SimplifyArgs args;
+  if (!parse_command("simplify", kSimplifyUsage, argv, args, add_simplify_options)) return 0;
+  const std::vector<std::string>& inputs = args.files;
+  if (inputs.size() != 2) throw UsageError("simplify needs MESH and POINTS, got " + std::to_string(inputs.size()) + " file(s)");
+  if (args.output.empty()) throw UsageError("simplify needs -o OUT.ply");
+  sc::Params params = from_command_line([&] { return sc::preset(args.preset); });
+  for (const auto& apply : args.overrides) apply(params);
+  if (!params.has_stopping_criterion())
+    throw UsageError("simplify needs a stopping criterion: --edges N, --ratio X or --max-cost X");
+  from_command_line([&] { params.validate(); });
+  // A table's name is a usage matter; a JSON file is an input, wrong in itself (exit 1).
+  const sc::ClassTable classes = std::filesystem::path(args.classes).extension() == ".json"
+                                     ? sc::ClassTable::from_json(args.classes)
+                                     : from_command_line([&] { return sc::ClassTable::named(args.classes); });
+  const bool gltf = std::filesystem::path(args.output).extension() == ".glb";
+  if (!args.crs.empty() && !gltf) throw UsageError("--crs needs a .glb output");
+  sc::GltfOptions georeference;
+  georeference.crs = args.crs;
+  if (!args.crs.empty()) georeference.to_ecef = from_command_line([&] { return proj_to_ecef(args.crs); });
+  check_output(args.output, inputs);
+  if (!args.crs.empty()) check_output(sc::tileset_path(args.output), inputs);
+
+  const bool verbose = !args.quiet;
+  const sc::Mesh mesh = sc::read_mesh(inputs[0]);
+  g_progress.check();
+  const sc::PointCloud cloud = read_labeled_points(inputs[1], args.read, verbose);
+  g_progress.check();
+
+  const auto start = std::chrono::steady_clock::now();
+  const sc::Result result = run_with_progress(mesh, cloud, params, verbose);
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+  // The metrics come before the write, so that the output exists only once all succeeded.
+  const bool metrics = verbose && !args.no_metrics;
+  const sc::Metrics m = metrics ? sc::evaluate(mesh, cloud, result.mesh, {0, params.seed, params.unknown_label})
+                                : sc::Metrics{};
+  g_progress.check();
+  if (gltf)
+    sc::write_gltf(args.output, result.mesh, classes, georeference);
+  else
+    sc::write_mesh(args.output, result.mesh, classes, true, &g_progress);
+  if (!verbose) return 0;
+
+  print_summary(mesh, result, args.output, seconds.count());
+  if (metrics) {
+    std::cout << "metrics (result against the input mesh and points):\n";
+    print_metrics(m, false);
+  }
+  return 0;
+}
+
+}  // namespace semcollapse_cli
