@@ -51,7 +51,6 @@ def cpu_seconds():
 def measure_one(size, mode, args):
     """One run in this process; returns its figures."""
     sys.path.insert(0, str(BUILD / "python"))
-    import numpy as np
     import semcollapse as sc
 
     mesh_path, points_path = city(args.data, size)

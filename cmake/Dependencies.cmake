@@ -34,6 +34,16 @@ if(LIBSVM_INCLUDE_DIR AND LIBSVM_LIBRARY)
 endif()
 semcollapse_require(LIBSVM_FOUND "libsvm 3.24" libsvm-dev)
 
+# Mesh readers: OBJ (the double-precision build: national-grid coordinates stay exact) and glTF.
+find_package(tinyobjloader CONFIG QUIET)  # Debian 12: version "2rc10", which no version request matches
+semcollapse_require(tinyobjloader_FOUND "tinyobjloader 2" libtinyobjloader-dev)
+find_package(TinyGLTF 2.7 CONFIG QUIET)
+semcollapse_require(TinyGLTF_FOUND "TinyGLTF 2.7" libtinygltf-dev)
+
+# Qhull's 2-D Delaunay triangulation: a mesh from a classified cloud (semcollapse mesh).
+find_package(Qhull 8.0 CONFIG QUIET)
+semcollapse_require(Qhull_FOUND "Qhull 2020.2" libqhull-dev)
+
 # The command line's parser (header-only).
 find_package(CLI11 2.1 CONFIG QUIET)
 semcollapse_require(CLI11_FOUND "CLI11 2.1" libcli11-dev)

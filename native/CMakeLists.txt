@@ -20,7 +20,8 @@ target_include_directories(semcollapse_core PRIVATE src)
 # The public headers need Eigen only; the rest is the core's own business.
 target_link_libraries(semcollapse_core PUBLIC Eigen3::Eigen)
 target_link_libraries(semcollapse_core PRIVATE OpenMeshCore nanoflann::nanoflann OpenMP::OpenMP_CXX
-                                               nlohmann_json::nlohmann_json)
+                                               nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader_double
+                                               TinyGLTF::TinyGLTF Qhull::qhullstatic_r)
 target_compile_definitions(semcollapse_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(semcollapse_core PRIVATE -Wall -Wextra)
 

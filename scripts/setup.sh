@@ -10,6 +10,7 @@ build=${SEMCOLLAPSE_BUILD:-$root/build}
 packages=(
   cmake g++ make                       # toolchain
   libeigen3-dev libopenmesh-dev libnanoflann-dev libsvm-dev   # the core's libraries
+  libtinyobjloader-dev libtinygltf-dev libqhull-dev          # mesh readers (OBJ, glTF); Delaunay for meshes from points
   libcli11-dev                         # the command line's parser
   nlohmann-json3-dev libproj-dev       # glTF writer; the command line's georeferencing
   libgtest-dev                         # C++ tests

@@ -25,7 +25,8 @@ order; the hook relies on that and checks it against the positions: a mesh that 
 import bpy
 import numpy as np
 
-from . import scene_io, settings
+from . import scene_io
+from .class_tables import class_table
 from .native import sc
 
 ARRAY_BUFFER = 34962
@@ -50,7 +51,7 @@ def _values(accessor):
 def _class_table():
     """The add-on's class table (the panel's choice), for the class names."""
     try:
-        return settings.class_table(bpy.context.scene.semcollapse)
+        return class_table(bpy.context.scene.semcollapse)
     except (ValueError, OSError) as error:  # a broken class file: names are generated, the export goes on
         _warn(f"class table: {error}; class names are generated")
         return sc.ClassTable.generic()

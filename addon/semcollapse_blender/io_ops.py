@@ -7,22 +7,31 @@ import bpy
 import numpy as np
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
-from . import scene_io, settings
+from . import scene_io
+from .class_tables import class_table
 from .native import sc
+from .object_choice import is_surface
 
 
-def _stem(path):
-    return os.path.splitext(os.path.basename(path))[0]
+class _Importer(ImportHelper):
+    """What the importers share: one undo step, PLY by default, an object named after the file."""
+
+    bl_options = {'REGISTER', 'UNDO'}
+    filename_ext = ".ply"
+
+    def _new_object(self, context, vertices, faces=None):
+        """A new object of the file's name in the active collection, in the scene's frame."""
+        name = os.path.splitext(os.path.basename(self.filepath))[0]
+        return scene_io.new_object(context.collection, name, vertices, faces,
+                                   scene_io.import_offset(context.scene, vertices))
 
 
-class SEMCOLLAPSE_OT_import_points(bpy.types.Operator, ImportHelper):
+class SEMCOLLAPSE_OT_import_points(bpy.types.Operator, _Importer):
     """Import a labeled point cloud as a vertex-only mesh with INT point attributes label (and instance)"""
 
     bl_idname = "semcollapse.import_points"
     bl_label = "Import Labeled Point Cloud"
-    bl_options = {'REGISTER', 'UNDO'}
 
-    filename_ext = ".ply"
     filter_glob: bpy.props.StringProperty(default="*.ply;*.las;*.laz", options={'HIDDEN'})
     label_property: bpy.props.StringProperty(
         name="Label property", description="Property (PLY) or field (LAS) with the labels; empty: a common name")
@@ -32,12 +41,11 @@ class SEMCOLLAPSE_OT_import_points(bpy.types.Operator, ImportHelper):
     def execute(self, context):
         try:
             cloud = sc.read_points(self.filepath, self.label_property or None, self.instance_property or None)
-            classes = settings.class_table(context.scene.semcollapse)
+            classes = class_table(context.scene.semcollapse)
         except (OSError, ValueError) as error:
             self.report({'ERROR'}, f"Cannot read point cloud: {error}")
             return {'CANCELLED'}
-        obj = scene_io.new_object(context.collection, _stem(self.filepath), cloud.points, None,
-                                  scene_io.import_offset(context.scene, cloud.points))
+        obj = self._new_object(context, cloud.points)
         scene_io.set_int_attribute(obj.data, "label", 'POINT', cloud.labels)
         if cloud.instances is not None:
             scene_io.set_int_attribute(obj.data, "instance", 'POINT', cloud.instances)
@@ -49,25 +57,22 @@ class SEMCOLLAPSE_OT_import_points(bpy.types.Operator, ImportHelper):
         return {'FINISHED'}
 
 
-class SEMCOLLAPSE_OT_import_mesh(bpy.types.Operator, ImportHelper):
+class SEMCOLLAPSE_OT_import_mesh(bpy.types.Operator, _Importer):
     """Import a PLY mesh; face labels, when present, become semantic_label with class materials"""
 
     bl_idname = "semcollapse.import_mesh"
     bl_label = "Import Semantic Mesh"
-    bl_options = {'REGISTER', 'UNDO'}
 
-    filename_ext = ".ply"
     filter_glob: bpy.props.StringProperty(default="*.ply", options={'HIDDEN'})
 
     def execute(self, context):
         try:
             mesh = sc.read_mesh(self.filepath)
-            classes = settings.class_table(context.scene.semcollapse) if mesh.face_labels is not None else None
+            classes = class_table(context.scene.semcollapse) if mesh.face_labels is not None else None
         except (OSError, ValueError) as error:
             self.report({'ERROR'}, f"Cannot read mesh: {error}")
             return {'CANCELLED'}
-        obj = scene_io.new_object(context.collection, _stem(self.filepath), mesh.vertices, mesh.faces,
-                                  scene_io.import_offset(context.scene, mesh.vertices))
+        obj = self._new_object(context, mesh.vertices, mesh.faces)
         if classes is not None:
             scene_io.label_faces(obj.data, mesh.face_labels, mesh.face_instances, classes,
                                  mesh.face_label_share, mesh.face_point_counts)
@@ -94,7 +99,7 @@ class SEMCOLLAPSE_OT_export_mesh(bpy.types.Operator, ExportHelper):
     @classmethod
     def poll(cls, context):
         obj = context.active_object
-        return settings.is_surface(obj) and scene_io.LABEL_ATTRIBUTE in obj.data.attributes
+        return is_surface(obj) and scene_io.LABEL_ATTRIBUTE in obj.data.attributes
 
     def execute(self, context):
         obj = context.active_object
@@ -111,7 +116,7 @@ class SEMCOLLAPSE_OT_export_mesh(bpy.types.Operator, ExportHelper):
             support[counts == 0] = np.nan  # no point: no share (0 in Blender, see scene_io)
         try:
             sc.write_mesh(self.filepath, scene_io.world_vertices(obj), faces, labels, instances,
-                          classes=settings.class_table(context.scene.semcollapse),
+                          classes=class_table(context.scene.semcollapse),
                           double_precision=self.double_precision, face_label_share=support,
                           face_point_counts=counts)
         except (OSError, ValueError) as error:

@@ -9,7 +9,6 @@ module raises NativeModuleError with one message that says what is needed.
 import importlib
 import importlib.util
 import platform
-import sys
 
 REQUIRED = "CPython 3.11 on Linux x86-64"
 """What the compiled semcollapse._core is built for (the Python of Blender 3.4 to 5.x)."""

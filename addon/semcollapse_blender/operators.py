@@ -2,9 +2,10 @@
 
 import bpy
 
-from . import settings
-from .job import InputError, Job
+from . import scene_inputs, write_back
 from .native import sc
+from .param_mapping import store_params
+from .worker import Worker
 
 running_job = None
 """The modal run in progress (one at a time), shown by the panel and stopped by Cancel."""
@@ -28,8 +29,8 @@ class SEMCOLLAPSE_OT_simplify(bpy.types.Operator):
 
     def _new_job(self, context):
         try:
-            return Job(context)
-        except InputError as error:
+            return Worker(scene_inputs.read(context))
+        except scene_inputs.InputError as error:
             self.report({'ERROR'}, str(error))
             return None
 
@@ -39,7 +40,7 @@ class SEMCOLLAPSE_OT_simplify(bpy.types.Operator):
         if job is None:
             return {'CANCELLED'}
         job.run(echo=True)
-        return job.finish(context, self.report)
+        return write_back.finish(context, job, self.report)
 
     def invoke(self, context, event):
         global running_job
@@ -66,7 +67,7 @@ class SEMCOLLAPSE_OT_simplify(bpy.types.Operator):
             self._show_progress(context)
             return {'PASS_THROUGH'}
         self._end(context)
-        return self.job.finish(context, self.report)
+        return write_back.finish(context, self.job, self.report)
 
     def cancel(self, context):
         # Blender ends the operator (a file is loaded, the window closes): apply nothing.
@@ -130,7 +131,7 @@ class SEMCOLLAPSE_OT_load_preset(bpy.types.Operator):
         items=[(name, name.replace("_", " ").capitalize(), sc.preset_description(name)) for name in sc.preset_names()])
 
     def execute(self, context):
-        settings.store_params(context.scene.semcollapse, sc.Params.preset(self.preset))
+        store_params(context.scene.semcollapse, sc.Params.preset(self.preset))
         return {'FINISHED'}
 
 
@@ -142,7 +143,7 @@ class SEMCOLLAPSE_OT_reset_params(bpy.types.Operator):
     bl_options = {'UNDO'}
 
     def execute(self, context):
-        settings.store_params(context.scene.semcollapse, sc.Params())
+        store_params(context.scene.semcollapse, sc.Params())
         return {'FINISHED'}
 
 

@@ -4,8 +4,12 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from . import operators, scene_io, settings
-from .job import RUN_PROPERTY, SOURCE_PROPERTY
+from . import operators, scene_io
+from .attribute_choice import attributes, point_attributes
+from .class_tables import class_table
+from .object_choice import chosen, is_cloud, is_surface
+from .param_mapping import PARAM_GROUPS
+from .write_back import RUN_PROPERTY, SOURCE_PROPERTY
 
 
 class _SemanticTab:
@@ -16,7 +20,7 @@ class _SemanticTab:
 
 def _object_field(layout, context, prop, test):
     layout.prop(context.scene.semcollapse, prop)
-    default = settings.chosen(context, prop, test) if getattr(context.scene.semcollapse, prop) is None else None
+    default = chosen(context, prop, test) if getattr(context.scene.semcollapse, prop) is None else None
     if default is not None:
         layout.label(text=f"Using '{default.name}'", icon='INFO')
 
@@ -57,11 +61,11 @@ class VIEW3D_PT_semcollapse(_SemanticTab, bpy.types.Panel):
         config = scene.semcollapse
 
         col = layout.column()
-        _object_field(col, context, "mesh_object", settings.is_surface)
+        _object_field(col, context, "mesh_object", is_surface)
         col.column(heading="Apply").prop(config, "apply_modifiers", text="Modifiers")
-        _object_field(col, context, "points_object", settings.is_cloud)
-        cloud = settings.chosen(context, "points_object", settings.is_cloud)
-        if cloud is not None and not settings.point_attributes(cloud):
+        _object_field(col, context, "points_object", is_cloud)
+        cloud = chosen(context, "points_object", is_cloud)
+        if cloud is not None and not point_attributes(cloud):
             col.label(text="The cloud has no INT/FLOAT point attribute", icon='ERROR')
         elif cloud is not None:
             col.prop(config, "label_attribute")
@@ -76,10 +80,10 @@ class VIEW3D_PT_semcollapse(_SemanticTab, bpy.types.Panel):
         col.prop(config, "classes")
         if config.classes == "file":
             col.prop(config, "classes_file")
-        label, _ = settings.attributes(context)
+        label, _ = attributes(context)
         if cloud is not None and label is not None:
             try:
-                _legend(col, cloud, label, settings.class_table(config))
+                _legend(col, cloud, label, class_table(config))
             except ValueError as error:
                 col.label(text=str(error), icon='ERROR')
         col.column(heading="Keep").prop(config, "keep_previous", text="Old Results")
@@ -90,7 +94,7 @@ class VIEW3D_PT_semcollapse(_SemanticTab, bpy.types.Panel):
         else:
             layout.label(text=f"Simplifying: {operators.progress_text(job)}", icon='TIME')
             layout.operator("semcollapse.cancel", icon='CANCEL')
-        _result_lines(layout, context, settings.chosen(context, "mesh_object", settings.is_surface))
+        _result_lines(layout, context, chosen(context, "mesh_object", is_surface))
 
 
 class VIEW3D_PT_semcollapse_advanced(_SemanticTab, bpy.types.Panel):
@@ -106,7 +110,7 @@ class VIEW3D_PT_semcollapse_advanced(_SemanticTab, bpy.types.Panel):
         layout.use_property_split = True
         layout.use_property_decorate = False
         config = context.scene.semcollapse
-        for group, fields in settings.PARAM_GROUPS:
+        for group, fields in PARAM_GROUPS:
             box = layout.box()
             box.label(text=group)
             col = box.column()

@@ -23,6 +23,7 @@ class SemanticPreferences(bpy.types.AddonPreferences):
         name="Ratio", description="Default share of the faces to keep", default=0.1, min=0, max=1, precision=3)
     classes: bpy.props.EnumProperty(
         name="Classes", description="Default class table",
+        # Kept here, not read from the native package's table list: the preferences load without it.
         items=[("asprs", "ASPRS", "ASPRS LAS classes"), ("sum", "SUM", "SUM Helsinki classes"),
                ("generic", "Generic", "Generated names and colours")])
     apply_modifiers: bpy.props.BoolProperty(

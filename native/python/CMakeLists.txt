@@ -3,7 +3,9 @@
 set(PACKAGE_SOURCE_DIR "${PROJECT_SOURCE_DIR}/python/semcollapse")
 set(PACKAGE_BINARY_DIR "${CMAKE_BINARY_DIR}/python/semcollapse")
 
-pybind11_add_module(_core bindings.cpp)
+# One unit per part of the API (arrays.hpp declares them); bindings.cpp makes the module.
+file(GLOB BINDING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+pybind11_add_module(_core ${BINDING_SOURCES})
 target_link_libraries(_core PRIVATE semcollapse_core)
 target_compile_options(_core PRIVATE -Wall -Wextra)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PACKAGE_BINARY_DIR}")
@@ -26,7 +28,7 @@ add_dependencies(_core semcollapse_python_package)
 # `pip install .` (scikit-build-core): the package with _core inside, and the command-line tool in
 # semcollapse/bin (the console entry point semcollapse._cli runs it). Each carries the libraries
 # beyond the platform's base set it loads, so the package works on a machine without Debian's
-# packages (Blender's Python, another distribution): _core's (OpenMesh, libsvm, libgomp) beside it,
+# packages (Blender's Python, another distribution): _core's (OpenMesh, libgomp) beside it,
 # any others of the tool's in semcollapse/bin. DT_RPATH, not DT_RUNPATH: the loader then looks there
 # for the libraries' own dependencies too.
 if(SKBUILD)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from . import _arrays, _core
-from ._arrays import FloatArray, IntArray
+from ._arrays import IntArray
 from ._records import Record
 
 

@@ -16,8 +16,8 @@ ADDON = "semcollapse_blender"
 EXAMPLE = REPO / "examples" / "data"
 TIMEOUT = 900
 
-DEBIAN_LIBRARIES = ("libOpenMeshCore.so.9.0", "libsvm.so.3", "libgomp.so.1")
-"""The Debian libraries the native module links (packages libopenmesh9.0, libsvm3, libgomp1)."""
+DEBIAN_LIBRARIES = ("libOpenMeshCore.so.9.0", "libgomp.so.1")
+"""The Debian libraries the native module links (packages libopenmesh9.0, libgomp1)."""
 BPY_VERSIONS = sorted(p.stem.removeprefix("requirements-bpy-") for p in REPO.glob("requirements-bpy-*.txt"))
 BLENDERS = ["3.4", *BPY_VERSIONS]
 """Debian's Blender, then each bpy release."""

@@ -90,7 +90,7 @@ def snapshot():
 
 
 class Reports:
-    """Collects operator-style reports: pass as report= to Job.finish."""
+    """Collects operator-style reports: pass as report to write_back.finish."""
 
     def __init__(self):
         self.lines = []

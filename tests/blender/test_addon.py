@@ -286,18 +286,18 @@ def test_preferences_give_scene_defaults(blender):
 def test_cancel_leaves_scene_unchanged(blender):
     blender.script("""
         from bpy_scene import Reports, empty_scene, labeled_grid, snapshot
-        Job = addon("job").Job
+        read, Worker, finish = addon("scene_inputs").read, addon("worker").Worker, addon("write_back").finish
         empty_scene()
         labeled_grid(cells=80, points=20000)
         bpy.context.scene.semcollapse.target_ratio = 0.05
         before = snapshot()
-        job = Job(bpy.context)
+        job = Worker(read(bpy.context))
         job.start()  # as the modal operator does
         job.cancel()  # as Esc or the Cancel button do
         job.thread.join(60)
         assert not job.running and job.result is None and job.error is None
         reports = Reports()
-        assert job.finish(bpy.context, reports) == {'CANCELLED'}
+        assert finish(bpy.context, job, reports) == {'CANCELLED'}
         assert reports.lines == [('WARNING', "Simplification cancelled: the scene is unchanged")], reports.lines
         assert snapshot() == before
     """)
@@ -307,9 +307,9 @@ def test_presets_defaults_and_attribute_choice(blender):
     blender.script("""
         import numpy as np
         from bpy_scene import empty_scene, labeled_grid
-        settings = addon("settings")
+        mapping, choice = addon("param_mapping"), addon("attribute_choice")
         targets = {"target_edges", "target_ratio", "max_cost"}
-        assert set(settings.PARAM_NAMES) | targets == set(sc.Params._fields)  # every parameter is shown
+        assert set(mapping.PARAM_NAMES) | targets == set(sc.Params._fields)  # every parameter is shown
         config = bpy.context.scene.semcollapse
         config.target_edges, config.target_ratio, config.max_cost = 500, 0.1, 0
 
@@ -318,23 +318,23 @@ def test_presets_defaults_and_attribute_choice(blender):
             return params
 
         # Single-precision properties still give the library's exact values back.
-        assert settings.params_from(config) == expected(sc.Params())
+        assert mapping.params_from(config) == expected(sc.Params())
         for name in sc.preset_names():
             bpy.ops.semcollapse.load_preset(preset=name)
-            assert settings.params_from(config) == expected(sc.Params.preset(name)), name
+            assert mapping.params_from(config) == expected(sc.Params.preset(name)), name
         bpy.ops.semcollapse.reset_params()
-        assert settings.params_from(config) == expected(sc.Params())
+        assert mapping.params_from(config) == expected(sc.Params())
 
         empty_scene()
         mesh_obj, cloud = labeled_grid()
         attributes = cloud.data.attributes
         attributes.new("intensity", 'FLOAT', 'POINT')
         attributes.new("colour", 'FLOAT_COLOR', 'POINT')  # not a candidate
-        assert sorted(settings.point_attributes(cloud)) == ["instance", "intensity", "label"]
-        assert settings.attributes(bpy.context) == ("label", "instance")
+        assert sorted(choice.point_attributes(cloud)) == ["instance", "intensity", "label"]
+        assert choice.attributes(bpy.context) == ("label", "instance")
         config.label_attribute = "intensity"
         config.instance_attribute = "NONE"
-        assert settings.attributes(bpy.context) == ("intensity", None)
+        assert choice.attributes(bpy.context) == ("intensity", None)
         attributes.remove(attributes["label"])  # the choice is kept by name
-        assert settings.attributes(bpy.context) == ("intensity", None)
+        assert choice.attributes(bpy.context) == ("intensity", None)
     """)

@@ -32,10 +32,10 @@ def test_zips_carry_the_package(legacy_zip, extension_zip, wheel):
 
 
 def test_runs_without_debian_libraries(blender):
-    """The installed add-on simplifies with Debian's OpenMesh and libsvm (and libgomp, when this Blender
+    """The installed add-on simplifies with Debian's OpenMesh (and libgomp, when this Blender
     does not load it itself) made unavailable, on the libraries that came with it."""
     hidden = blender.hideable_libraries()
-    assert {os.path.basename(p).split(".so")[0] for p in hidden} >= {"libOpenMeshCore", "libsvm"}
+    assert {os.path.basename(p).split(".so")[0] for p in hidden} >= {"libOpenMeshCore"}
     blender.script("""
         import os
         from bpy_scene import empty_scene, labeled_grid
@@ -56,8 +56,8 @@ def test_runs_without_debian_libraries(blender):
         bpy.context.scene.semcollapse.target_ratio = 0.5
         assert bpy.ops.semcollapse.simplify() == {'FINISHED'}
         with open("/proc/self/maps") as maps:
-            loaded = {line.split()[-1] for line in maps if "libOpenMeshCore" in line or "libsvm" in line}
-        assert len(loaded) == 2 and all(path.startswith(package) for path in loaded), loaded
+            loaded = {line.split()[-1] for line in maps if "libOpenMeshCore" in line}
+        assert len(loaded) == 1 and all(path.startswith(package) for path in loaded), loaded
     """, hide=hidden)
 
 

@@ -52,19 +52,19 @@ def test_bad_objects_and_values_are_reported(blender):
 def test_objects_deleted_during_a_run(blender):
     blender.script("""
         from bpy_scene import Reports, empty_scene, labeled_grid
-        Job = addon("job").Job
+        read, Worker, finish = addon("scene_inputs").read, addon("worker").Worker, addon("write_back").finish
 
         def run(delete):
             empty_scene()
             mesh_obj, cloud = labeled_grid(cells=60, points=20000)
             bpy.context.scene.semcollapse.target_ratio = 0.1
-            job = Job(bpy.context)
+            job = Worker(read(bpy.context))
             job.start()  # as the modal operator does
             delete(mesh_obj, cloud)  # while the worker runs: it holds copies only
             job.thread.join(120)
             assert not job.running
             reports = Reports()
-            return job.finish(bpy.context, reports), reports.lines
+            return finish(bpy.context, job, reports), reports.lines
 
         def both(mesh_obj, cloud):
             mesh_data, cloud_data = mesh_obj.data, cloud.data

@@ -11,7 +11,9 @@ from distributed import Client
 
 import semcollapse as sc
 from semcollapse._mapped import map_mesh, map_points
-from semcollapse._tiles import _clashing_tiles, _fans, _run_tile, _weld
+from semcollapse._tiles_job import _run_tile, _TileJob
+from semcollapse._tiles_pass import _clashing_tiles
+from semcollapse._tiles_weld import _fans, _TilePiece, _weld
 from tiled_scene import RATIO, TILE_SIZE
 
 
@@ -117,9 +119,9 @@ def test_fans_split_a_vertex_whose_faces_meet_only_there():
 def tile_with_edge(shift):
     """A tile of two faces on both sides of the edge between shared vertices 10 and 11."""
     vertices = np.array([[0, 0, 0], [1, 0, 0], [0.5, 1 + shift, 0], [0.5, -1 - shift, 0]], float)
-    return {"vertices": vertices, "faces": np.array([[0, 1, 2], [1, 0, 3]]), "labels": np.zeros(2, np.int32),
-            "instances": None, "label_share": np.array([1.0, np.nan], np.float32),
-            "point_counts": np.array([3 + shift, 0], np.int32), "source": np.array([10, 11, -1, -1])}
+    return _TilePiece(vertices=vertices, faces=np.array([[0, 1, 2], [1, 0, 3]]), labels=np.zeros(2, np.int32),
+                      instances=None, label_share=np.array([1.0, np.nan], np.float32),
+                      point_counts=np.array([3 + shift, 0], np.int32), source=np.array([10, 11, -1, -1]))
 
 
 def test_weld_joins_shared_vertices_and_finds_tiles_whose_edges_clash():
@@ -138,14 +140,14 @@ def test_weld_joins_shared_vertices_and_finds_tiles_whose_edges_clash():
 def test_a_tile_without_points_stays_as_it_is_unlabeled_and_without_confidence():
     vertices = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
     faces = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
-    job = {"vertices": vertices, "faces": faces, "halo_faces": 0, "vertex_ids": np.arange(4),
-           "locked": np.array([True, True, False, False]), "points": np.empty((0, 3)),
-           "labels": np.empty(0, np.int32), "instances": None, "params": sc.Params().as_dict(),
-           "pass_number": 1, "column": 0, "row": 0, "ring": False}
+    job = _TileJob(vertices=vertices, faces=faces, halo_faces=0, vertex_ids=np.arange(4),
+                   locked=np.array([True, True, False, False]), points=np.empty((0, 3)),
+                   labels=np.empty(0, np.int32), instances=None, params=sc.Params().as_dict(),
+                   pass_number=1, column=0, row=0, ring=False)
     tile = _run_tile(job)
-    assert len(tile["faces"]) == 2 and tile["stats"].stop_reason == "no points"
-    assert np.all(tile["labels"] == sc.Params().unknown_label)
-    assert np.all(np.isnan(tile["label_share"])) and np.array_equal(tile["point_counts"], [0, 0])
+    assert len(tile.faces) == 2 and tile.stats.stop_reason == "no points"
+    assert np.all(tile.labels == sc.Params().unknown_label)
+    assert np.all(np.isnan(tile.label_share)) and np.array_equal(tile.point_counts, [0, 0])
 
 
 def test_tiled_result_is_one_seamless_manifold_mesh(local_run, local_out, city):
