@@ -21,12 +21,12 @@ target_include_directories(semcollapse_core PRIVATE src)
 target_link_libraries(semcollapse_core PUBLIC Eigen3::Eigen)
 target_link_libraries(semcollapse_core PRIVATE OpenMeshCore nanoflann::nanoflann OpenMP::OpenMP_CXX
                                                nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader_double
-                                               TinyGLTF::TinyGLTF Qhull::qhullstatic_r)
+                                               TinyGLTF::TinyGLTF Qhull::qhull_r)
 target_compile_definitions(semcollapse_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(semcollapse_core PRIVATE -Wall -Wextra)
 
-add_executable(semcollapse cli/main.cpp cli/options.cpp cli/progress_display.cpp cli/io_report.cpp
-                           cli/simplify.cpp cli/evaluate.cpp cli/georef.cpp)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(semcollapse ${CLI_SOURCES})
 target_link_libraries(semcollapse PRIVATE semcollapse_core CLI11::CLI11 ${CMAKE_DL_LIBS})
 # PROJ's header only: cli/georef.cpp loads the library when --crs asks for it.
 target_include_directories(semcollapse PRIVATE $<TARGET_PROPERTY:PROJ::proj,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -13,4 +13,7 @@ int simplify_command(const std::vector<std::string>& argv);
 /// `semcollapse evaluate`: the paper's metrics of a structured mesh.
 int evaluate_command(const std::vector<std::string>& argv);
 
+/// `semcollapse mesh`: a first-surface TIN of a classified cloud, for clouds without a mesh.
+int mesh_command(const std::vector<std::string>& argv);
+
 }  // namespace semcollapse_cli

@@ -1,12 +1,12 @@
 // The semcollapse command-line tool: `simplify` turns a dense mesh and a labeled
 // point cloud into a structured mesh, `evaluate` measures a result with the
-// paper's metrics (section 7, Table 1).
+// paper's metrics (section 7, Table 1), `mesh` makes a mesh of a classified cloud.
 //
 // Exit codes: 0 success, 1 failure (bad input file, I/O), 2 command-line
 // mistake, 130 cancelled by Ctrl-C. Every failure is one line on stderr.
 //
 // The parts: options (parsing, --help layout, params.def options), progress_display
-// (progress on stderr, Ctrl-C), simplify and evaluate (the commands), io_report (what
+// (progress on stderr, Ctrl-C), simplify, evaluate and mesh (the commands), io_report (what
 // both read and print), georef (PROJ for --crs).
 
 #include <algorithm>
@@ -35,16 +35,18 @@ const char* const kUsage =
     "commands:\n"
     "  simplify MESH POINTS -o OUT.ply   simplify MESH into a structured mesh\n"
     "  evaluate ORIGINAL POINTS RESULT   the paper's metrics of a structured mesh\n"
+    "  mesh POINTS -o MESH.ply           a first-surface mesh (TIN) of a classified cloud\n"
     "\n"
     "semcollapse COMMAND --help shows a command's options; semcollapse --version its version.\n"
     "A whole city in tiles on Dask: python3 -m semcollapse tiles MESH POINTS -o OUT.ply --ratio R.\n";
 
 int run(const std::vector<std::string>& argv) {
-  if (argv.empty()) throw UsageError("no command: simplify or evaluate");
+  if (argv.empty()) throw UsageError("no command: simplify, evaluate or mesh");
   const std::string& command = argv[0];
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (command == "simplify") return simplify_command(rest);
   if (command == "evaluate") return evaluate_command(rest);
+  if (command == "mesh") return mesh_command(rest);
   if (command == "--help" || command == "-h") {
     std::cout << kUsage;
     return 0;
@@ -53,7 +55,7 @@ int run(const std::vector<std::string>& argv) {
     std::cout << "semcollapse " << sc::kVersion << "\n";
     return 0;
   }
-  throw UsageError("unknown command '" + command + "': simplify or evaluate");
+  throw UsageError("unknown command '" + command + "': simplify, evaluate or mesh");
 }
 
 int fail(const std::string& message, int code) {

@@ -104,8 +104,9 @@ void print_summary(const sc::Mesh& input, const sc::Result& result, const std::s
   char times[160];
   std::snprintf(times, sizeof times, "association %.2f, division %.2f, collapse %.2f, labeling %.2f, total %.2f",
                 s.seconds_association, s.seconds_division, s.seconds_collapse, s.seconds_labeling, seconds);
-  std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n"
-            << "support:   " << s.unsupported_labels << " point labels outvoted by their neighbours\n"
+  std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n";
+  if (!s.repaired.empty()) std::cout << "repaired:  " << s.repaired << "\n";
+  std::cout << "support:   " << s.unsupported_labels << " point labels outvoted by their neighbours\n"
             << "cloud:     " << s.cloud_offset << " median distance to the surface"
             << (s.surface_distances ? ": Cg from the points' feet on it\n" : "\n")
             << "division:  " << s.faces_after_division << " faces (" << s.faces_divided << " divided, "

@@ -138,6 +138,7 @@ void bind_classes(py::module_& m) {
 py::dict stats_dict(const RunStats& s) {
   py::dict d;
   d["input_faces"] = s.input_faces;
+  d["repaired"] = s.repaired;
   d["unsupported_labels"] = s.unsupported_labels;
   d["cloud_offset"] = s.cloud_offset;
   d["surface_distances"] = s.surface_distances;
@@ -398,4 +399,5 @@ PYBIND11_MODULE(_core, m) {
   bind_io(m);
   bind_gltf(m);
   bind_tiles(m);
+  bind_surface(m);
 }

@@ -1,11 +1,15 @@
 #include "semcollapse/pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <map>
 #include <random>
+#include <set>
 
 #include "mesh/association.hpp"
+#include "mesh/repair.hpp"
+#include "mesh/weld.hpp"
 #include "collapse/loop.hpp"
 #include "division/division.hpp"
 #include "cloud/edge_points.hpp"
@@ -188,34 +192,9 @@ Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, co
   return mesh;
 }
 
-}  // namespace
-
-void check_overlap(const Mesh& mesh, const std::vector<Vec3>& points) {
-  const BoundingBox box = bounding_box(mesh);
-  const Vec3 margin = Vec3::Constant(0.05 * box.diagonal());
-  std::size_t near = 0;
-  for (const Vec3& p : points)
-    near += (p.array() >= (box.lo - margin).array()).all() && (p.array() <= (box.hi + margin).array()).all();
-  if (2 * near < points.size())
-    throw InputError("only " + std::to_string(100 * near / points.size()) +
-                     "% of the points lie within the mesh's bounding box: the point cloud does not overlap "
-                     "the mesh (different coordinate systems?)");
-}
-
-std::vector<int> label_faces(const Mesh& input, const PointCloud& cloud, const LabelingOptions& options) {
-  Mesh mesh;
-  mesh.vertices = input.vertices;
-  mesh.faces = input.faces;
-  const Vec3 origin = bounding_box(mesh.vertices).centre();
-  translate(mesh.vertices, -origin);
-  std::vector<Vec3> points = cloud.points;
-  translate(points, -origin);
-  return label_faces(mesh, associate(TriangleIndex(mesh.vertices, mesh.faces), points), cloud.labels, options);
-}
-
-Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress,
-                const std::vector<char>& locked) {
-  check_inputs(input, cloud, params, locked);
+/// The method on a mesh the half-edge mesh accepts (manifold sheets).
+Result simplify_sheets(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress,
+                       const std::vector<char>& locked) {
   Progress quiet;
   if (!progress) progress = &quiet;
   Result result;
@@ -260,6 +239,70 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   result.mesh = final_mesh(tri, points, params, input, origin, locks, input_vertex);
   stats.seconds_labeling = clock.lap();
   progress->set(Phase::Done, 1);
+  return result;
+}
+
+/// The result's vertices at a split vertex's position: the copies the repair made, locked through
+/// the collapse (so they kept their input coordinates bit for bit), to be welded again.
+std::vector<char> split_copies(const Mesh& result, const RepairedMesh& repaired) {
+  std::set<std::array<double, 3>> split;
+  for (std::size_t v = 0; v < repaired.mesh.vertices.size(); ++v)
+    if (repaired.locked[v]) {
+      const Vec3& p = repaired.mesh.vertices[v];
+      split.insert({p.x(), p.y(), p.z()});
+    }
+  std::vector<char> candidates(result.vertices.size(), 0);
+  for (std::size_t v = 0; v < result.vertices.size(); ++v) {
+    const Vec3& p = result.vertices[v];
+    candidates[v] = split.count({p.x(), p.y(), p.z()}) > 0;
+  }
+  return candidates;
+}
+
+}  // namespace
+
+void check_overlap(const Mesh& mesh, const std::vector<Vec3>& points) {
+  const BoundingBox box = bounding_box(mesh);
+  const Vec3 margin = Vec3::Constant(0.05 * box.diagonal());
+  std::size_t near = 0;
+  for (const Vec3& p : points)
+    near += (p.array() >= (box.lo - margin).array()).all() && (p.array() <= (box.hi + margin).array()).all();
+  if (2 * near < points.size())
+    throw InputError("only " + std::to_string(100 * near / points.size()) +
+                     "% of the points lie within the mesh's bounding box: the point cloud does not overlap "
+                     "the mesh (different coordinate systems?)");
+}
+
+std::vector<int> label_faces(const Mesh& input, const PointCloud& cloud, const LabelingOptions& options) {
+  Mesh mesh;
+  mesh.vertices = input.vertices;
+  mesh.faces = input.faces;
+  const Vec3 origin = bounding_box(mesh.vertices).centre();
+  translate(mesh.vertices, -origin);
+  std::vector<Vec3> points = cloud.points;
+  translate(points, -origin);
+  return label_faces(mesh, associate(TriangleIndex(mesh.vertices, mesh.faces), points), cloud.labels, options);
+}
+
+Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress,
+                const std::vector<char>& locked) {
+  check_inputs(input, cloud, params, locked);
+  if (!params.repair) return simplify_sheets(input, cloud, params, progress, locked);
+  const RepairedMesh repaired = repair_mesh(input, {params.weld_distance});
+  if (!repaired.report.any()) return simplify_sheets(input, cloud, params, progress, locked);
+  // The collapse runs on the manifold sheets with the cuts' vertices locked; the result is welded
+  // back at them, so it has the input's topology there: no crack, no hole.
+  std::vector<char> locks = repaired.locked;
+  if (!locked.empty())
+    for (std::size_t v = 0; v < locks.size(); ++v) locks[v] = locks[v] || locked[repaired.source_vertex[v]];
+  // The cut edges' copies never collapse and go in the weld: a target edge count is the welded result's.
+  Params run = params;
+  if (run.target_edges > 0)
+    run.target_edges += tally_edges(repaired.mesh).edges - tally_edges(weld_vertices(repaired.mesh, repaired.locked)).edges;
+  Result result = simplify_sheets(repaired.mesh, cloud, run, progress, locks);
+  if (repaired.report.vertex_copies > 0) result.mesh = weld_vertices(result.mesh, split_copies(result.mesh, repaired));
+  result.stats.input_faces = input.faces.size();
+  result.stats.repaired = repaired.report.summary();
   return result;
 }
 

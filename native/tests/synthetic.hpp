@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "labels/density.hpp"
@@ -113,6 +114,60 @@ inline DensityModel fit(const QuadMesh& q, const std::vector<int>& count, Occupa
   DensityFit fit;
   for (std::size_t f = 0; f < count.size(); ++f) fit.add(q.corner(f, 0), q.corner(f, 1), q.corner(f, 2), count[f]);
   return fit.model(occupancy);
+}
+
+
+/// Defects of real inputs, for the repair (mesh/repair.hpp).
+
+/// Three sheets on one line, a T-junction: an n x n ground of unit quads at z = 0 (n even) and an
+/// n x h wall standing on its middle line y = n / 2, whose n edges are shared by three faces.
+inline Mesh t_junction(int n, int h) {
+  QuadMesh q;
+  const Vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) q.quad(Vec3(i, j, 0), x, y);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < h; ++k) q.quad(Vec3(i, n / 2, k), x, z);
+  return q.mesh;
+}
+
+/// A bow-tie: two n x n grids of unit quads at z = 0 touching at one corner, (n, n, 0).
+inline Mesh bow_tie(int n) {
+  QuadMesh q;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      q.quad(Vec3(i, j, 0), Vec3(1, 0, 0), Vec3(0, 1, 0));
+      q.quad(Vec3(n + i, n + j, 0), Vec3(1, 0, 0), Vec3(0, 1, 0));
+    }
+  return q.mesh;
+}
+
+/// The faces as a soup: three vertices of its own per face, each moved by up to `jitter` per
+/// coordinate (0: exact copies).
+inline Mesh triangle_soup(const Mesh& mesh, double jitter, unsigned seed = 5) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  Mesh soup = mesh;
+  soup.vertices.clear();
+  for (Face& f : soup.faces)
+    for (int& v : f) {
+      const Vec3 p = mesh.vertices[v];
+      v = static_cast<int>(soup.vertices.size());
+      soup.vertices.push_back(jitter > 0 ? Vec3(p + Vec3(u(random), u(random), u(random))) : p);
+    }
+  return soup;
+}
+
+/// Appends a face (with label `label` when the mesh has labels).
+inline void add_face(Mesh& mesh, const Face& f, int label = 0) {
+  mesh.faces.push_back(f);
+  if (!mesh.face_labels.empty()) mesh.face_labels.push_back(label);
+  if (!mesh.face_instances.empty()) mesh.face_instances.push_back(label);
+}
+
+/// Turns faces [from, to) over.
+inline void flip_faces(Mesh& mesh, int from, int to) {
+  for (int f = from; f < to; ++f) std::swap(mesh.faces[f][1], mesh.faces[f][2]);
 }
 
 }  // namespace semcollapse::test

@@ -145,7 +145,11 @@ TEST(Pipeline, RejectsBadInputNamingTheProblem) {
   Scene fin = s;  // a fin: a third face on an interior edge
   fin.mesh.vertices.push_back({0.2, 0.2, 5});
   fin.mesh.faces.push_back({fin.mesh.faces[0][0], fin.mesh.faces[0][1], int(fin.mesh.vertices.size()) - 1});
-  expect_refused(fin.mesh, fin.cloud, p, "manifold");
+  Params strict = p;  // repair (on by default) splits the fin off: tests/python/test_repair.py
+  strict.repair = false;
+  expect_refused(fin.mesh, fin.cloud, strict, "manifold");
+  const Result repaired = simplify(fin.mesh, fin.cloud, with_edges(p, 400));
+  EXPECT_EQ(repaired.stats.repaired, "flipped 1 face");  // on a border edge: two faces against each other
 
   Scene short_labels = s;
   short_labels.cloud.labels.pop_back();

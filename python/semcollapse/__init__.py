@@ -22,6 +22,7 @@ from ._io import (Mesh, PointCloud, instance_property_names, label_property_name
                   write_points)
 from ._params import Params, preset_description, preset_names
 from ._pipeline import CancelToken, Cancelled, Result, RunStats, simplify
+from ._surface import mesh_from_points, sample_faces
 from ._tiles import TiledResult, TileStats, simplify_tiled
 
 __version__: str = _core.__version__
@@ -44,10 +45,12 @@ __all__ = [
     "instance_property_names",
     "label_faces",
     "label_property_names",
+    "mesh_from_points",
     "preset_description",
     "preset_names",
     "read_mesh",
     "read_points",
+    "sample_faces",
     "simplify",
     "simplify_tiled",
     "tileset_path",

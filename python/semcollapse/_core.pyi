@@ -44,6 +44,8 @@ class Params:
     edge_points: bool
     point_fraction: float
     boundaries: _Boundaries
+    repair: bool
+    weld_distance: float
     lock_border: bool
     occupancy: _Occupancy
     min_occupancy: float
@@ -108,6 +110,10 @@ def write_mesh(path: str, vertices: _Float, faces: _Int, face_labels: _Int | Non
                face_label_share: npt.NDArray[np.float32] | None, face_point_counts: _Int | None,
                classes: ClassTable, double_precision: bool) -> None: ...
 def write_points(path: str, points: _Float, labels: _Int, instances: _Int | None) -> None: ...
+def mesh_from_points(points: _Float, labels: _Int, cell: float, max_edge_cells: float,
+                     excluded_labels: Sequence[int]) -> dict[str, Any]: ...
+def sample_faces(vertices: _Float, faces: _Int, face_labels: _Int, face_instances: _Int | None, density: float,
+                 seed: int) -> dict[str, Any]: ...
 def write_gltf(path: str, vertices: _Float, faces: _Int, face_labels: _Int | None, face_instances: _Int | None,
                face_label_share: npt.NDArray[np.float32] | None, face_point_counts: _Int | None,
                classes: ClassTable, origin: Sequence[float] | None, crs: str,

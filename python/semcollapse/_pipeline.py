@@ -78,6 +78,8 @@ class RunStats(Record):
     """Counters and timings of one simplify() run."""
 
     input_faces: int
+    repaired: str
+    """What the repair did (Params.repair) as one line, e.g. "merged 12 duplicate faces"; "" when nothing needed it."""
     unsupported_labels: int
     """Points whose label too few of their neighbours share: the mesh follows their neighbours' (label_support)."""
     cloud_offset: float

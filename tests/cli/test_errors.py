@@ -82,7 +82,7 @@ def test_non_manifold_mesh(simplify_fails, tmp_path):
     vertices = np.vstack([vertices, [[5.0, 5.0, 3.0]]])
     a, b = faces[40][:2]
     mesh = write_ply(tmp_path / "fin.ply", vertices, np.vstack([faces, [[a, b, fin]]]))
-    simplify_fails(1, "manifold", mesh=mesh)
+    simplify_fails(1, "manifold", mesh=mesh, options=("--edges", "50", "--no-repair"))  # repaired by default
 
 
 def test_points_not_overlapping_the_mesh(simplify_fails, tmp_path):

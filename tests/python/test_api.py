@@ -7,9 +7,9 @@ import semcollapse as sc
 
 PUBLIC = {"CancelToken", "Cancelled", "ClassTable", "Mesh", "Metrics", "Params", "PointCloud", "Result", "RunStats",
           "TileStats", "TiledResult", "__version__", "check_overlap", "evaluate", "instance_property_names",
-          "label_faces", "label_property_names", "preset_description", "preset_names",
-          "read_mesh", "read_points", "simplify", "simplify_tiled", "tileset_path", "write_gltf", "write_mesh",
-          "write_points", "write_tileset"}
+          "label_faces", "label_property_names", "mesh_from_points", "preset_description", "preset_names",
+          "read_mesh", "read_points", "sample_faces", "simplify", "simplify_tiled", "tileset_path", "write_gltf",
+          "write_mesh", "write_points", "write_tileset"}
 
 
 def test_exports():

@@ -13,6 +13,7 @@ namespace semcollapse {
 
 struct RunStats {
   std::size_t input_faces = 0;
+  std::string repaired;  ///< what the repair did (params.repair), as one line; empty: nothing to repair
   std::size_t unsupported_labels = 0;  ///< points whose label their neighbours outvote (params.label_support)
   double cloud_offset = 0;             ///< median distance of the points to the input surface (0: not measured)
   bool surface_distances = false;      ///< C_g measured from the points' feet on the surface (params.surface_distances)
@@ -35,7 +36,9 @@ struct Result {
 
 /// Simplifies `mesh` guided by `cloud`. Inputs are validated (InputError) and
 /// left untouched; coordinates are processed around a local origin and returned
-/// in the input frame. Throws Cancelled when `progress` is cancelled.
+/// in the input frame. With params.repair, a mesh that is not manifold (or has duplicate
+/// or zero-area faces, or faces oriented against their neighbours) is repaired into
+/// manifold sheets, simplified with the cuts' vertices locked, and welded back there. Throws Cancelled when `progress` is cancelled.
 /// `locked` is empty or holds one flag per input vertex: a locked vertex (like
 /// every border vertex with params.lock_border) keeps its exact coordinates and
 /// is never removed; an edge between two locked vertices is neither collapsed
