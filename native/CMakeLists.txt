@@ -12,6 +12,7 @@ target_link_libraries(semcollapse_linear_svc PRIVATE Eigen3::Eigen)
 target_compile_definitions(semcollapse_linear_svc PRIVATE _USE_MATH_DEFINES)
 target_compile_options(semcollapse_linear_svc PRIVATE -Wall -Wextra -ffp-contract=off)
 
+add_subdirectory(third_party/laszip)  # LASzip's decoder, for io/laz.cpp
 add_library(semcollapse_core STATIC ${CORE_SOURCES} $<TARGET_OBJECTS:semcollapse_linear_svc>)
 # The version has one source, project(VERSION) in the top CMakeLists.txt.
 configure_file(version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/semcollapse/version.hpp" @ONLY)
@@ -21,7 +22,7 @@ target_include_directories(semcollapse_core PRIVATE src)
 target_link_libraries(semcollapse_core PUBLIC Eigen3::Eigen)
 target_link_libraries(semcollapse_core PRIVATE OpenMeshCore nanoflann::nanoflann OpenMP::OpenMP_CXX
                                                nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader_double
-                                               TinyGLTF::TinyGLTF Qhull::qhull_r)
+                                               TinyGLTF::TinyGLTF Qhull::qhull_r semcollapse_laszip)
 target_compile_definitions(semcollapse_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(semcollapse_core PRIVATE -Wall -Wextra)
 

@@ -2,7 +2,8 @@
 # The sanitized runs of the test suite (scripts/test.sh runs both), with Debian's clang 14:
 #   asan  AddressSanitizer + UndefinedBehaviorSanitizer, assertions and libstdc++'s checks on:
 #         the C++ tests (but the end-to-end suites), a CLI run on the bundled example, the libFuzzer targets of
-#         the PLY and LAS readers for $SEMCOLLAPSE_FUZZ_SECONDS each (default 30) from fuzz/corpus
+#         the PLY, LAS, LAZ, OBJ, OFF, STL and glTF readers for $SEMCOLLAPSE_FUZZ_SECONDS each (default 30)
+#         from fuzz/corpus
 #   tsan  ThreadSanitizer, OpenMP through LLVM's runtime and its Archer tool: the parallel first
 #         costing and two concurrent Python calls (tests/sanitize/concurrent_calls.py)
 # Usage: scripts/sanitize.sh [asan] [tsan]     (none: both; run scripts/setup.sh first)
@@ -32,7 +33,8 @@ asan() {
   # fuzzer-no-link: the core carries libFuzzer's coverage counters, so one build serves the tests and the fuzz targets.
   configure "$dir" "-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link -D_GLIBCXX_ASSERTIONS" \
     -DSEMCOLLAPSE_PYTHON=OFF -DSEMCOLLAPSE_FUZZ=ON
-  cmake --build "$dir" -j "$jobs" --target semcollapse_tests semcollapse fuzz_ply fuzz_las
+  cmake --build "$dir" -j "$jobs" --target semcollapse_tests semcollapse fuzz_ply fuzz_las fuzz_laz fuzz_obj fuzz_off \
+    fuzz_stl fuzz_gltf
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
   # All but the end-to-end suites, which run 30-60 times slower under the sanitizers (the CLI run
   # below takes the whole method through them), and two SVM quality bounds: the fitted plane's
@@ -49,7 +51,7 @@ asan() {
   "$dir/bin/semcollapse" evaluate "$root/examples/data/city_mesh.ply" "$root/examples/data/city_points.ply" \
     "$out/city.ply" --json >"$out/evaluate.json"
 
-  for format in ply las; do
+  for format in ply las laz obj off stl gltf; do
     # A scratch corpus takes what the run finds; the committed seeds stay as they are.
     local work=$dir/fuzz/$format
     rm -rf "$work" && mkdir -p "$work/corpus"

@@ -21,6 +21,7 @@
 #include "semcollapse/metrics.hpp"
 #include "semcollapse/params.hpp"
 #include "semcollapse/pipeline.hpp"
+#include "semcollapse/surface.hpp"
 
 namespace semcollapse_cli {
 
@@ -45,7 +46,59 @@ struct SimplifyArgs {
   std::string classes = "asprs";
   std::string crs;  ///< of the coordinates; with a .glb output, also a 3D Tiles tileset
   bool quiet = false, no_metrics = false;
+  double mesh_from_points = 0;  ///< > 0: FILE is a classified cloud, meshed with cells of this size
+  double sample_density = 0;    ///< a labeled mesh alone: points sampled per square unit (0: default)
 };
+
+/// The mesh and the cloud a run takes: MESH and POINTS; a cloud alone, meshed
+/// (--mesh-from-points); or a labeled mesh alone, its cloud sampled on its faces.
+struct Inputs {
+  sc::Mesh mesh;
+  sc::PointCloud cloud;
+  sc::ClassTable classes;  ///< the class table, with the mesh's class names it lacked
+};
+
+/// The mesh of `path`, its material or class names mapped through `classes`; a name the table
+/// lacks gets a class of its own, said on stdout (never renamed silently).
+sc::Mesh read_labeled_mesh(const std::string& path, Inputs& in, bool verbose) {
+  sc::MeshReadReport report;
+  sc::Mesh mesh = sc::read_mesh(path, {in.classes}, &report);
+  in.classes = report.classes;
+  if (verbose)
+    for (const auto& [name, id] : report.added_classes)
+      std::cout << "classes:   '" << name << "' is not in the class table: class " << id << "\n";
+  return mesh;
+}
+
+Inputs read_inputs(const SimplifyArgs& args, const sc::ClassTable& classes, bool verbose) {
+  const std::vector<std::string>& files = args.files;
+  Inputs in;
+  in.classes = classes;
+  if (files.size() == 2) {
+    in.mesh = read_labeled_mesh(files[0], in, verbose);
+    g_progress.check();
+    in.cloud = read_labeled_points(files[1], args.read, verbose);
+  } else if (args.mesh_from_points > 0) {
+    in.cloud = read_labeled_points(files[0], args.read, verbose);
+    sc::TinOptions tin;
+    tin.cell = args.mesh_from_points;
+    in.mesh = sc::mesh_from_points(in.cloud, tin);
+    if (verbose) std::cout << "mesh:      " << in.mesh.faces.size() << " faces from the points (cells of " << tin.cell << ")\n";
+  } else {
+    in.mesh = read_labeled_mesh(files[0], in, verbose);
+    if (in.mesh.face_labels.empty() && in.mesh.face_instances.empty())
+      throw sc::InputError(files[0] + ": the mesh's faces carry no labels or instances: give POINTS, or a mesh "
+                           "with face labels");
+    // Instances alone (OBJ objects: buildings): one class, 0 (unclassified), the instances to follow.
+    if (in.mesh.face_labels.empty()) in.mesh.face_labels.assign(in.mesh.faces.size(), 0);
+    sc::SampleOptions sample;
+    sample.density = args.sample_density;
+    in.cloud = sc::sample_faces(in.mesh, sample);
+    if (verbose) std::cout << "points:    " << in.cloud.points.size() << " sampled on the labeled faces\n";
+  }
+  g_progress.check();
+  return in;
+}
 
 std::string preset_list() {
   std::string list;
@@ -80,6 +133,13 @@ void add_simplify_options(CLI::App& app, SimplifyArgs& a) {
       ->option_text("EPSG:2154")->group(output);
   app.add_option("--classes", a.classes, "class table for the face colours: asprs, sum, generic or FILE.json [asprs]")
       ->option_text("asprs|sum|generic|FILE.json")->group(output);
+  const char* input = "Input";
+  app.add_option("--mesh-from-points", a.mesh_from_points,
+                 "FILE is a classified cloud: simplify its first-surface mesh of cells this size (as semcollapse mesh)")
+      ->option_text("CELL")->check(CLI::PositiveNumber)->group(input);
+  app.add_option("--sample-density", a.sample_density,
+                 "a labeled mesh alone: points sampled on its faces per square unit [20 per mean face area]")
+      ->option_text("D")->check(CLI::PositiveNumber)->group(input);
   app.add_flag("--no-metrics", a.no_metrics, "skip evaluating the result against the input")->group(output);
   app.add_flag("--quiet", a.quiet, "no progress and no summary, errors only")->group(output);
   for (sc::ParamGroup group : sc::param_groups()) {
@@ -91,6 +151,8 @@ void add_simplify_options(CLI::App& app, SimplifyArgs& a) {
 
 const char* const kSimplifyUsage =
     "usage: semcollapse simplify MESH POINTS -o OUT.ply|OUT.glb (--edges N | --ratio X | --max-cost X) [options]\n"
+    "       semcollapse simplify POINTS --mesh-from-points CELL -o OUT ...   (a classified cloud alone)\n"
+    "       semcollapse simplify MESH -o OUT ...                             (a mesh with face labels alone)\n"
     "\n"
     "Simplifies the triangle mesh MESH (PLY) guided by the labeled point cloud POINTS (PLY or LAS)\n"
     "into a structured mesh: one continuous mesh whose faces each carry one label (PLY face\n"
@@ -127,7 +189,10 @@ int simplify_command(const std::vector<std::string>& argv) {
   SimplifyArgs args;
   if (!parse_command("simplify", kSimplifyUsage, argv, args, add_simplify_options)) return 0;
   const std::vector<std::string>& inputs = args.files;
-  if (inputs.size() != 2) throw UsageError("simplify needs MESH and POINTS, got " + std::to_string(inputs.size()) + " file(s)");
+  if (inputs.empty() || inputs.size() > 2)
+    throw UsageError("simplify needs MESH and POINTS, POINTS with --mesh-from-points, or a labeled MESH; got " +
+                     std::to_string(inputs.size()) + " file(s)");
+  if (inputs.size() == 2 && args.mesh_from_points > 0) throw UsageError("--mesh-from-points takes POINTS alone");
   if (args.output.empty()) throw UsageError("simplify needs -o OUT.ply");
   sc::Params params = from_command_line([&] { return sc::preset(args.preset); });
   for (const auto& apply : args.overrides) apply(params);
@@ -147,10 +212,9 @@ int simplify_command(const std::vector<std::string>& argv) {
   if (!args.crs.empty()) check_output(sc::tileset_path(args.output), inputs);
 
   const bool verbose = !args.quiet;
-  const sc::Mesh mesh = sc::read_mesh(inputs[0]);
-  g_progress.check();
-  const sc::PointCloud cloud = read_labeled_points(inputs[1], args.read, verbose);
-  g_progress.check();
+  const Inputs in = read_inputs(args, classes, verbose);
+  const sc::Mesh& mesh = in.mesh;
+  const sc::PointCloud& cloud = in.cloud;
 
   const auto start = std::chrono::steady_clock::now();
   const sc::Result result = run_with_progress(mesh, cloud, params, verbose);
@@ -161,9 +225,9 @@ int simplify_command(const std::vector<std::string>& argv) {
                                 : sc::Metrics{};
   g_progress.check();
   if (gltf)
-    sc::write_gltf(args.output, result.mesh, classes, georeference);
+    sc::write_gltf(args.output, result.mesh, in.classes, georeference);
   else
-    sc::write_mesh(args.output, result.mesh, classes, true, &g_progress);
+    sc::write_mesh(args.output, result.mesh, in.classes, true, &g_progress);
   if (!verbose) return 0;
 
   print_summary(mesh, result, args.output, seconds.count());

@@ -239,21 +239,27 @@ void bind_analysis(py::module_& m) {
       py::arg("vertices"), py::arg("faces"), py::arg("points"));
 }
 
+/// read_mesh's mesh and report: the class table with the names it added, the format, the welded corners.
+py::dict read_mesh_dict(const std::string& path, const ClassTable& classes) {
+  Mesh mesh;
+  MeshReadReport report;
+  {
+    py::gil_scoped_release release;
+    mesh = read_mesh(path, {classes}, &report);
+  }
+  py::dict d = mesh_dict(mesh);
+  d["format"] = report.format;
+  d["welded_corners"] = report.welded_corners;
+  d["added_classes"] = report.added_classes;
+  d["classes"] = report.classes;
+  return d;
+}
+
 /// Reading and writing PLY and LAS files.
 void bind_io(py::module_& m) {
   m.def("label_property_names", &label_property_names);
   m.def("instance_property_names", &instance_property_names);
-  m.def(
-      "read_mesh",
-      [](const std::string& path) {
-        Mesh mesh;
-        {
-          py::gil_scoped_release release;
-          mesh = read_mesh(path);
-        }
-        return mesh_dict(mesh);
-      },
-      py::arg("path"));
+  m.def("read_mesh", &read_mesh_dict, py::arg("path"), py::arg("classes"));
 
   m.def(
       "read_points",

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <fstream>
 #include <set>
 #include <string>
@@ -110,4 +111,67 @@ TEST(ClassTable, LoadsAJsonTable) {
   }
   EXPECT_THROW(ClassTable::load(testing::TempDir() + "absent.json"), InputError);
   EXPECT_THROW(ClassTable::load("asprs2"), InputError);
+}
+
+TEST(ClassTable, FindsNamesAndMaterialNames) {
+  const ClassTable table({{2, {"ground", {1, 1, 1}, {"TerrainSurface"}}},
+                          {6, {"building wall", {2, 2, 2}, {"WallSurface", "Facade"}}},
+                          {7, {"Building_Wall", {3, 3, 3}}},
+                          {9, {"water", {4, 4, 4}}}});
+  EXPECT_EQ(table.find("ground"), 2);
+  EXPECT_EQ(table.find("GROUND"), 2) << "case-insensitive";
+  EXPECT_EQ(table.find("Building_Wall"), 7) << "an exact name first";
+  EXPECT_EQ(table.find("BuildingWall"), 6) << "ignoring case, '_', '-' and spaces: the lowest id";
+  EXPECT_EQ(table.find("building-wall"), 6);
+  EXPECT_EQ(table.find("wall_surface"), 6) << "a material name";
+  EXPECT_EQ(table.find("Terrain Surface"), 2);
+  EXPECT_EQ(table.find("roof"), std::nullopt);
+  EXPECT_EQ(table.find(""), std::nullopt);
+  EXPECT_EQ(table.find("_ -"), std::nullopt);
+  EXPECT_EQ(ClassTable::asprs().find("High Vegetation"), 5);
+}
+
+TEST(ClassTable, AddGivesTheNextFreeIdAndAGeneratedColour) {
+  ClassTable asprs = ClassTable::asprs();
+  EXPECT_EQ(asprs.add("roof"), 19);
+  EXPECT_EQ(asprs.add("chimney"), 20);
+  EXPECT_EQ(asprs.lookup(19).name, "roof");
+  EXPECT_EQ(asprs.lookup(19).rgb, ClassTable().lookup(19).rgb) << "the id's generated colour";
+  EXPECT_EQ(asprs.find("Roof"), 19);
+  ClassTable empty;
+  EXPECT_EQ(empty.add("a"), 1) << "above 0 too";
+  ClassTable negative({{-5, {"void", {0, 0, 0}}}});
+  EXPECT_EQ(negative.add("a"), 1);
+  ClassTable full({{INT_MAX, {"last", {0, 0, 0}}}});
+  EXPECT_THROW(full.add("a"), InputError);
+  EXPECT_TRUE(empty.insert(42, {"answer", {4, 2, 0}}));
+  EXPECT_FALSE(empty.insert(42, {"other", {0, 0, 0}})) << "an id the table has stays as it is";
+  EXPECT_EQ(empty.lookup(42).name, "answer");
+}
+
+TEST(ClassTable, JsonEntriesMayListMaterials) {
+  const std::string path = testing::TempDir() + "semcollapse_materials.json";
+  {
+    std::ofstream out(path);
+    out << R"([{"id": 5, "name": "roof", "color": "#c82828", "materials": ["RoofSurface", "Dak"]},
+               {"id": 6, "name": "wall", "color": [1, 2, 3]}])";
+  }
+  const ClassTable table = ClassTable::from_json(path);
+  EXPECT_EQ(table.lookup(5).materials, (std::vector<std::string>{"RoofSurface", "Dak"}));
+  EXPECT_TRUE(table.lookup(6).materials.empty());
+  EXPECT_EQ(table.find("dak"), 5);
+  for (const char* bad : {R"("materials": "Roof")", R"("materials": [""])", R"("materials": [3])"}) {
+    {
+      std::ofstream out(path);
+      out << R"([{"id": 5, "name": "roof", "color": [1, 2, 3], )" << bad << "}]";
+    }
+    try {
+      ClassTable::from_json(path);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(path + ": entry 0: materials must be a list of non-empty strings"),
+                std::string::npos)
+          << error.what();
+    }
+  }
 }

@@ -602,24 +602,6 @@ TEST_F(LasRead, Las14ExtendedPointCount) {
   EXPECT_EQ(read_points(write("extended.las", las_bytes(spec, las_points))).points.size(), 3u);
 }
 
-TEST_F(LasRead, LazIsRejectedNamingThePythonReader) {
-  LasSpec spec;
-  spec.format = 3;
-  spec.minor = 2;
-  spec.format_flags = 0x80;
-  const std::string compressed = write("tile.las", las_bytes(spec, las_points));
-  const std::string python = "LAZ (compressed LAS) is read by the Python package, semcollapse.read_points(path)";
-  expect_input_error([&] { read_points(compressed); }, compressed,
-                     python + " (with laspy and lazrs), not here; or decompress it first (e.g. laszip -i " +
-                         compressed + " -o " + path("tile_decompressed.las") + ")");
-  spec.format_flags = 0x40;
-  const std::string bit6 = write("tile6.las", las_bytes(spec, las_points));
-  expect_input_error([&] { read_points(bit6); }, bit6, python);
-  spec.format_flags = 0;
-  const std::string laz = write("tile.laz", las_bytes(spec, las_points));
-  expect_input_error([&] { read_points(laz); }, laz, "(e.g. laszip -i " + laz + " -o " + path("tile.las") + ")");
-}
-
 TEST_F(LasRead, MalformedFilesAreRejected) {
   const std::string good = las_bytes(LasSpec{}, las_points);
   const std::string header_cut = write("header.las", good.substr(0, 200));

@@ -1,13 +1,12 @@
-"""Mesh and PointCloud records and the PLY / LAS readers and writer."""
+"""Mesh and PointCloud records; the mesh readers (PLY, OBJ, OFF, STL, glTF), the PLY / LAS / LAZ point
+readers and the writers."""
 
 from __future__ import annotations
 
 import errno
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Union
-
-import numpy as np
 
 from . import _arrays, _core
 from ._arrays import FloatArray, IntArray, ShareArray
@@ -35,7 +34,16 @@ class Mesh(Record):
     face_point_counts: IntArray | None
     """(M,) int32 face property ``point_count`` (points associated with each face), or None."""
     double_precision: bool
-    """The file stored doubles (write_mesh can keep that precision)."""
+    """The file stored doubles, or coordinates a float cannot hold (write_mesh can keep that precision)."""
+    format: str | None = None
+    """The file's format: "PLY", "OBJ", "OFF", "STL" or "glTF"."""
+    welded_corners: int = 0
+    """STL and glTF: corners merged into an identical earlier position while reading."""
+    classes: ClassTable | None = None
+    """The class table the labels refer to: the one read_mesh was given (ASPRS by default) with
+    the classes it lacked added (added_classes); pass it to write_mesh to keep their names."""
+    added_classes: dict[str, int] = field(default_factory=dict)
+    """Class names of the file (OBJ materials, glTF classes) the table lacked, and the id each got."""
 
 
 @dataclass(frozen=True, eq=False, repr=False)
@@ -71,71 +79,44 @@ def instance_property_names() -> tuple[str, ...]:
     return tuple(_core.instance_property_names())
 
 
-def read_mesh(path: PathLike) -> Mesh:
-    """Reads a PLY triangle mesh (ascii or binary; polygons are fan-triangulated).
+def read_mesh(path: PathLike, classes: ClassTable | None = None) -> Mesh:
+    """Reads a triangle mesh: PLY, OBJ, OFF, STL or glTF (.glb, .gltf), told by content, else by extension.
 
-    Face properties ``label``, ``instance``, ``label_share`` and ``point_count``, when
-    present, become face_labels, face_instances, face_label_share and face_point_counts.
+    Polygons are fan-triangulated; faces are kept as the file has them (duplicates too).
+    PLY: face properties ``label``, ``instance``, ``label_share`` and ``point_count`` fill the
+    face arrays. OBJ: coordinates exact as doubles; a face's material (``usemtl``) is its class,
+    the ``o`` objects (else the ``g`` groups) its instances. OFF, STL: geometry only; STL's
+    identical corners are welded. glTF: every mesh the scene places, node transforms applied,
+    y-up turned to z-up and moved by write_gltf's georeference origin; classes and instances from
+    EXT_mesh_features and its property table, else the class from the material's name.
+    Class names are looked up in ``classes`` (default ClassTable.asprs(); also by a class's
+    ``materials`` names, ignoring case, '_', '-' and spaces); a name it lacks gets a new id,
+    listed in Mesh.added_classes, and Mesh.classes is the table with them.
     FileNotFoundError for a missing file, ValueError for a bad one.
     """
-    return Mesh(**_core.read_mesh(_existing(path)))
+    if classes is None:
+        classes = ClassTable.asprs()
+    elif not isinstance(classes, ClassTable):
+        raise TypeError(f"classes: expected a ClassTable, got {type(classes).__name__}")
+    mesh = _core.read_mesh(_existing(path), classes._native)
+    mesh["classes"] = ClassTable._wrap(mesh["classes"])
+    return Mesh(**mesh)
 
 
 def read_points(path: PathLike, label_property: str | None = None,
                 instance_property: str | None = None) -> PointCloud:
     """Reads a labeled point cloud from PLY, LAS 1.0-1.4 or LAZ (COPC too), recognised by content.
 
-    LAZ goes through laspy and its lazrs backend (optional packages: ``pip install
-    laspy lazrs``); PLY and LAS through the native readers the command line uses.
-    LAS and LAZ hold labels in ``classification`` and no instances.
+    All through the native readers the command line uses (LAZ decompressed by the
+    LASzip code built into them). LAS and LAZ hold labels in ``classification`` and
+    no instances.
     label_property / instance_property name the properties to use; None picks a
     common name (instances are then optional). FileNotFoundError for a missing
     file, ValueError for a bad one.
     """
-    path = _existing(path)
-    if _is_laz(path):
-        return _read_laz(path, label_property, instance_property)
-    cloud = _core.read_points(path, label_property or "", instance_property or "")
+    cloud = _core.read_points(_existing(path), label_property or "", instance_property or "")
     cloud["instance_property"] = cloud["instance_property"] or None
     return PointCloud(**cloud)
-
-
-# LAS public header: signature at 0, point data format at byte 104, whose top two
-# bits flag compression (LAZ); the native reader also takes a .laz name as LAZ.
-_LAS_SIGNATURE, _POINT_FORMAT_AT = b"LASF", 104
-
-
-def _is_laz(path: str) -> bool:
-    with open(path, "rb") as f:
-        header = f.read(_POINT_FORMAT_AT + 1)
-    if not header.startswith(_LAS_SIGNATURE):
-        return False
-    compressed = len(header) > _POINT_FORMAT_AT and header[_POINT_FORMAT_AT] & 0xC0
-    return bool(compressed) or path.lower().endswith(".laz")
-
-
-def _read_laz(path: str, label_property: str | None, instance_property: str | None) -> PointCloud:
-    # The same rules as the native LAS reader: labels in classification, no instances.
-    if label_property and label_property.lower() != "classification":
-        raise ValueError(f"{path}: LAS holds labels only in 'classification', not '{label_property}'")
-    if instance_property:
-        raise ValueError(f"{path}: LAS has no instance property '{instance_property}'")
-    try:
-        import laspy
-    except ImportError:
-        raise ValueError(f"{path}: reading LAZ needs the Python packages laspy and lazrs "
-                         "(pip install laspy lazrs)") from None
-    try:
-        las = laspy.read(path, laz_backend=laspy.LazBackend.Lazrs)
-    except Exception as error:  # laspy and lazrs raise their own types, and ValueError, for a bad file
-        message = " ".join(str(error).split()) or type(error).__name__
-        raise ValueError(f"{path}: cannot read LAZ: {message}") from None
-    if len(las.points) == 0:
-        raise ValueError(f"{path}: no points")
-    points = np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)]).astype(np.float64)
-    labels = np.asarray(las.classification, dtype=np.int32)
-    return PointCloud(points=points, labels=labels, instances=None, label_property="classification",
-                      instance_property=None)
 
 
 def labeled_mesh_arguments(vertices: Any, faces: Any, face_labels: Any, face_instances: Any,

@@ -16,8 +16,10 @@ ADDON = "semcollapse_blender"
 EXAMPLE = REPO / "examples" / "data"
 TIMEOUT = 900
 
-DEBIAN_LIBRARIES = ("libOpenMeshCore.so.9.0", "libgomp.so.1")
-"""The Debian libraries the native module links (packages libopenmesh9.0, libgomp1)."""
+DEBIAN_LIBRARIES = ("libOpenMeshCore.so.9.0", "libgomp.so.1", "libtinyobjloader_double.so.2rc10", "libtinygltf.so.2d",
+                    "libstb.so.0", "libqhull_r.so.8.0")
+"""The Debian libraries the native module links (packages libopenmesh9.0, libgomp1, libtinyobjloader2rc10,
+libtinygltf2d, libstb0, libqhull-r8.0)."""
 BPY_VERSIONS = sorted(p.stem.removeprefix("requirements-bpy-") for p in REPO.glob("requirements-bpy-*.txt"))
 BLENDERS = ["3.4", *BPY_VERSIONS]
 """Debian's Blender, then each bpy release."""

@@ -123,7 +123,10 @@ def test_output_option_missing(semcollapse, small_inputs):
 
 
 def test_points_argument_missing(semcollapse, small_inputs, tmp_path):
-    assert_error(semcollapse("simplify", small_inputs[0], "-o", tmp_path / "r.ply", "--edges", "50"), 2, "POINTS")
+    # A mesh alone is an input when its faces carry labels (they are sampled); this one carries none.
+    assert_error(semcollapse("simplify", small_inputs[0], "-o", tmp_path / "r.ply", "--edges", "50"), 1,
+                 "no labels or instances", "give POINTS")
+    assert_error(semcollapse("simplify", "-o", tmp_path / "r.ply", "--edges", "50"), 2, "POINTS")
 
 
 @pytest.mark.parametrize("args", [[], ["compress"]], ids=["no command", "unknown command"])

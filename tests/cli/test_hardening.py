@@ -105,7 +105,8 @@ def test_library_output_stays_off_stderr(semcollapse, small_inputs, tmp_path):
     vertices, faces = grid_mesh()
     faces = np.vstack([faces, [[0, 1, 50], [1, 0, 60]]])  # edge 0-1 on three faces
     mesh = write_ply(tmp_path / "complex.ply", vertices, faces)
-    run = semcollapse("simplify", mesh, small_inputs[1], "-o", tmp_path / "out.ply", "--edges", "50", "--quiet")
+    run = semcollapse("simplify", mesh, small_inputs[1], "-o", tmp_path / "out.ply", "--edges", "50", "--quiet",
+                      "--no-repair")  # repaired by default
     assert_error(run, 1, "not manifold")
     assert run.stderr.count("\n") == 1, run.stderr  # OpenMesh once printed its own line first
 

@@ -1,40 +1,20 @@
-"""LAZ through laspy and lazrs: the same points, labels and results as LAS; clear errors."""
-
-import subprocess
+"""LAZ written by laspy and lazrs, read by the native reader: the same points, labels and results
+as LAS; clear errors (test_laz_native.py has the formats, the command line and the real tiles)."""
 
 import numpy as np
 import pytest
 
 import semcollapse as sc
+from test_laz_native import tile_las_laz  # noqa: F401  (a fixture: the tile as LAS and as LAZ)
 
 laspy = pytest.importorskip("laspy")
 pytest.importorskip("lazrs")
 
 
-def write_las(path, points, labels, point_format=6):
-    """A LAS 1.4 file (LAZ when path ends in .laz), millimetre scale, written by laspy."""
-    header = laspy.LasHeader(point_format=point_format, version="1.4")
-    header.offsets = np.floor(points.min(axis=0))
-    header.scales = [0.001, 0.001, 0.001]
-    las = laspy.LasData(header)
-    las.x, las.y, las.z = points[:, 0], points[:, 1], points[:, 2]
-    las.classification = labels
-    las.write(str(path), laz_backend=laspy.LazBackend.Lazrs if str(path).endswith(".laz") else None)
-
-
-@pytest.fixture
-def tile_las_laz(tile, tmp_path):
-    """The tile's points as LAS and as LAZ, both from laspy."""
-    las, laz = tmp_path / "tile.las", tmp_path / "tile.laz"
-    write_las(las, tile.points, tile.labels)
-    write_las(laz, tile.points, tile.labels)
-    return las, laz
-
-
 def test_laz_reads_as_its_las(tile, tile_las_laz):
     las, laz = tile_las_laz
     assert laz.read_bytes()[104] & 0x80 and laz.stat().st_size < las.stat().st_size  # really compressed
-    from_las, from_laz = sc.read_points(las), sc.read_points(laz)  # native LAS reader, laspy's LAZ
+    from_las, from_laz = sc.read_points(las), sc.read_points(laz)  # the native LAS and LAZ readers
     np.testing.assert_array_equal(from_laz.points, from_las.points)
     np.testing.assert_array_equal(from_laz.labels, from_las.labels)
     np.testing.assert_allclose(from_laz.points, tile.points, atol=0.0005 + 1e-9)  # the file's millimetre grid
@@ -71,11 +51,11 @@ def test_corrupt_laz_is_a_clear_error(tile, tile_las_laz, tmp_path):
     data = bytearray(laz.read_bytes())
     corrupt = tmp_path / "corrupt.laz"
     corrupt.write_bytes(data[: len(data) // 2])  # the compressed points cut in the middle
-    with pytest.raises(ValueError, match=r"corrupt\.laz: cannot read LAZ: "):
+    with pytest.raises(ValueError, match=r"corrupt\.laz: truncated LAZ file"):
         sc.read_points(corrupt)
     header_only = tmp_path / "header.laz"
     header_only.write_bytes(data[:120])
-    with pytest.raises(ValueError, match=r"header\.laz: cannot read LAZ: "):
+    with pytest.raises(ValueError, match=r"header\.laz: truncated LAS header"):
         sc.read_points(header_only)
 
 
@@ -87,11 +67,3 @@ def test_laz_label_and_instance_properties_follow_the_las_rules(tile_las_laz):
     with pytest.raises(ValueError, match="LAS has no instance property 'instance'"):
         sc.read_points(laz, instance_property="instance")
 
-
-def test_cli_names_the_python_reader_for_laz(cli, tile_las_laz, tile_paths, tmp_path):
-    _, laz = tile_las_laz
-    out = tmp_path / "out.ply"
-    run = subprocess.run([cli, "simplify", tile_paths[0], laz, "-o", out, "--edges", "300"], capture_output=True,
-                         text=True)
-    assert run.returncode == 1 and not out.exists()
-    assert "semcollapse.read_points(path)" in run.stderr and run.stderr.count("\n") == 1

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ namespace semcollapse {
 struct ClassInfo {
   std::string name;
   std::array<std::uint8_t, 3> rgb;
+  /// Other names that mean this class: the material names of mesh files (OBJ `usemtl`,
+  /// glTF materials), such as "RoofSurface" for a roof class.
+  std::vector<std::string> materials = {};
 };
 
 class ClassTable {
@@ -22,12 +26,23 @@ class ClassTable {
   ClassInfo lookup(int id) const;
   const std::map<int, ClassInfo>& classes() const { return classes_; }
 
+  /// The class called `name`: first one whose name is exactly `name`, then one whose name or one
+  /// of whose material names equals it ignoring case, '_', '-' and spaces (so "BuildingWall",
+  /// "building_wall" and "Building Wall" are one name); the lowest such id. Nothing when none is.
+  std::optional<int> find(const std::string& name) const;
+  /// Gives `name` a class of its own: the smallest id above 0 and every id of the table, with
+  /// the generated colour of that id (lookup's). Returns the id.
+  int add(const std::string& name);
+  /// Adds class `id` unless the table has it already; whether it was added.
+  bool insert(int id, ClassInfo info);
+
   static ClassTable asprs();  ///< ASPRS LAS 1.4 standard classes
   static ClassTable sum();    ///< SUM Helsinki semantic urban mesh classes
   /// "asprs", "sum" or "generic" (no names, generated colours); InputError otherwise.
   static ClassTable named(const std::string& name);
   /// A table from a JSON file: a list of {"id": int, "name": str, "color": [r, g, b] or
-  /// "#rrggbb"}. InputError naming the file and the entry for anything wrong.
+  /// "#rrggbb", optionally "materials": [str, ...]}. InputError naming the file and the entry
+  /// for anything wrong.
   static ClassTable from_json(const std::string& path);
   /// named() for a table's name, from_json() for a path ending in ".json".
   static ClassTable load(const std::string& name_or_path);

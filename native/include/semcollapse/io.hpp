@@ -1,6 +1,8 @@
-// File formats: PLY meshes and point clouds, LAS point clouds.
+// File formats: meshes from PLY, OBJ, OFF, STL and glTF; PLY, LAS and LAZ point clouds.
 #pragma once
 
+#include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,18 +22,55 @@ struct PointReadOptions {
 const std::vector<std::string>& label_property_names();
 const std::vector<std::string>& instance_property_names();
 
-/// Triangle mesh from PLY (ascii, binary little/big endian; float or double
-/// coordinates; polygons fan-triangulated). Face properties `label` and
-/// `instance`, when present, are read into face_labels / face_instances.
-Mesh read_mesh(const std::string& path);
+/// How read_mesh gives class names their labels.
+struct MeshReadOptions {
+  /// The class names of OBJ materials and glTF files are looked up in it (ClassTable::find); a name
+  /// it lacks gets a new id (ClassTable::add), reported in MeshReadReport::added_classes.
+  ClassTable classes = ClassTable::asprs();
+};
 
-/// Labeled point cloud from PLY (vertex element) or LAS 1.0-1.4 (by content, not
-/// extension). LAZ is rejected with a message naming the Python reader (semcollapse.read_points).
+/// What read_mesh found besides the mesh.
+struct MeshReadReport {
+  std::string format;              ///< "PLY", "OBJ", "OFF", "STL" or "glTF"
+  std::size_t welded_corners = 0;  ///< STL and glTF: corners merged into an identical earlier position
+  /// Classes the options' table lacked, name -> id: names given a new id, and ids a glTF file
+  /// named that the table did not have.
+  std::map<std::string, int> added_classes;
+  ClassTable classes;  ///< the options' table with added_classes: for writing the mesh with its names
+};
+
+/// Triangle mesh from a file. The format is told by content where it is certain (PLY's and glb's
+/// magic, an OFF header, a binary STL's exact size), else by the extension (.ply, .obj, .off,
+/// .stl, .glb, .gltf), else by the look of the content ("solid", JSON, OBJ keywords). Polygons are
+/// fan-triangulated; faces are kept as the file has them (duplicates, repeated corners and
+/// non-manifold edges too: repair is not reading's business).
+/// - PLY: ascii, binary little/big endian; float or double coordinates. Face properties `label`,
+///   `instance`, `label_share` and `point_count`, when present, fill the mesh's face arrays.
+/// - OBJ (doubles, exact): a face's material (`usemtl`) is its class; instances are the `o`
+///   objects, each `o` statement one, numbered 0, 1, ... as they get faces; when no face is in an
+///   object, the `g` groups (by name: `g wall` again adds to wall). Faces before the first usemtl
+///   (or o / g) have none: label (instance) -1. mtllib files are not read.
+/// - OFF (ascii; COFF, NOFF, STOFF headers: what follows a vertex's x y z is ignored): no labels.
+/// - STL, ascii and binary: no labels; identical positions welded into one vertex.
+/// - glTF 2.0 (.glb, .gltf with embedded or relative buffers): the triangles of every mesh of the
+///   scene, node transforms applied in double, y-up turned to z-up (x, -z, y) and moved by the
+///   scene's extras.georeference.origin when there is one (write_gltf's), identical positions
+///   welded. Classes and instances come from EXT_mesh_features feature ids and their
+///   EXT_structural_metadata property table (class_code, class_name, instance as write_gltf
+///   writes them, or a common label / instance property), else the class from the material's name.
+/// Labels (instances) are left empty when no face has one. InputError, starting with the path,
+/// for anything wrong with the file.
+Mesh read_mesh(const std::string& path, const MeshReadOptions& options = {}, MeshReadReport* report = nullptr);
+
+/// Labeled point cloud from PLY (vertex element), LAS 1.0-1.4 or LAZ (COPC too; a LAS file whose
+/// point format has a compression bit, decompressed by the vendored LASzip), by content, not
+/// extension. LAS and LAZ: labels from the classification, no instances.
 PointCloud read_points(const std::string& path, const PointReadOptions& options = {});
 
-/// read_mesh and read_points on a file's whole content `bytes` (`path` names it in
-/// messages), for callers that hold the bytes already, such as the fuzz targets.
-Mesh read_mesh_bytes(const std::string& path, const std::string& bytes);
+/// read_mesh and read_points on a file's whole content `bytes` (`path` names it in messages and
+/// gives the extension), for callers that hold the bytes already, such as the fuzz targets.
+Mesh read_mesh_bytes(const std::string& path, const std::string& bytes, const MeshReadOptions& options = {},
+                     MeshReadReport* report = nullptr);
 PointCloud read_points_bytes(const std::string& path, const std::string& bytes, const PointReadOptions& options = {});
 
 /// Throws InputError when writing `path` would fail for a reason known in advance:

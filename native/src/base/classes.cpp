@@ -3,6 +3,8 @@
 #include "semcollapse/classes.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <climits>
 #include <cmath>
 #include <string_view>
 
@@ -62,6 +64,41 @@ ClassInfo ClassTable::lookup(int id) const {
   if (id == unknown_label) return {"unknown", {128, 128, 128}};
   return {"class " + std::to_string(id), generated_colour(id)};
 }
+
+namespace {
+
+/// A name as find() compares it: lower case, without '_', '-' and spaces.
+std::string folded(const std::string& name) {
+  std::string out;
+  for (const unsigned char c : name)
+    if (c != '_' && c != '-' && c != ' ') out += static_cast<char>(std::tolower(c));
+  return out;
+}
+
+}  // namespace
+
+std::optional<int> ClassTable::find(const std::string& name) const {
+  for (const auto& [id, info] : classes_)
+    if (info.name == name) return id;
+  const std::string key = folded(name);
+  if (key.empty()) return std::nullopt;
+  for (const auto& [id, info] : classes_)
+    if (folded(info.name) == key) return id;
+  for (const auto& [id, info] : classes_)
+    for (const std::string& material : info.materials)
+      if (folded(material) == key) return id;
+  return std::nullopt;
+}
+
+int ClassTable::add(const std::string& name) {
+  const int top = std::max(0, classes_.empty() ? 0 : classes_.rbegin()->first);
+  if (top == INT_MAX) throw InputError("class '" + name + "': the table has no id left above " + std::to_string(top));
+  const int id = top + 1;
+  classes_.emplace(id, ClassInfo{name, generated_colour(id)});
+  return id;
+}
+
+bool ClassTable::insert(int id, ClassInfo info) { return classes_.emplace(id, std::move(info)).second; }
 
 ClassTable ClassTable::asprs() { return standard("asprs"); }
 

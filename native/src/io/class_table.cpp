@@ -1,9 +1,11 @@
-// Class tables as JSON: a list of {"id": int, "name": str, "color": [r, g, b] or "#rrggbb"},
-// the one form a user passes to the command line, the Python package and the add-on.
+// Class tables as JSON: a list of {"id": int, "name": str, "color": [r, g, b] or "#rrggbb",
+// optionally "materials": [str, ...]: material names of mesh files that mean the class}, the one
+// form a user passes to the command line, the Python package and the add-on.
 #include <climits>
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,7 +18,7 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kKeys = {"id", "name", "color"};
+const std::set<std::string> kKeys = {"id", "name", "color"};  // required; "materials" is optional
 
 int class_id(const json& value, const std::string& where) {
   if (value.is_number_integer()) {
@@ -59,6 +61,19 @@ std::array<std::uint8_t, 3> class_colour(const json& value, const std::string& w
   return rgb;
 }
 
+std::vector<std::string> class_materials(const json& value, const std::string& where) {
+  std::vector<std::string> names;
+  const auto bad = [&] {
+    return InputError(where + ": materials must be a list of non-empty strings, got " + value.dump());
+  };
+  if (!value.is_array()) throw bad();
+  for (const json& name : value) {
+    if (!name.is_string() || name.get<std::string>().empty()) throw bad();
+    names.push_back(name.get<std::string>());
+  }
+  return names;
+}
+
 std::string joined(const std::set<std::string>& names) {
   std::string text;
   for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
@@ -68,10 +83,18 @@ std::string joined(const std::set<std::string>& names) {
 std::pair<int, ClassInfo> class_entry(const json& entry, const std::string& where) {
   if (!entry.is_object()) throw InputError(where + ": expected an object with id, name and color, got " + entry.dump());
   std::set<std::string> missing = kKeys, unknown;
-  for (const auto& [key, value] : entry.items()) (kKeys.count(key) ? missing.erase(key) : unknown.insert(key).second);
+  for (const auto& [key, value] : entry.items()) {
+    if (kKeys.count(key))
+      missing.erase(key);
+    else if (key != "materials")
+      unknown.insert(key);
+  }
   if (!missing.empty()) throw InputError(where + ": missing " + joined(missing));
-  if (!unknown.empty()) throw InputError(where + ": unknown key " + joined(unknown) + " (expected id, name, color)");
-  return {class_id(entry["id"], where), {class_name(entry["name"], where), class_colour(entry["color"], where)}};
+  if (!unknown.empty())
+    throw InputError(where + ": unknown key " + joined(unknown) + " (expected id, name, color, materials)");
+  ClassInfo info{class_name(entry["name"], where), class_colour(entry["color"], where)};
+  if (entry.contains("materials")) info.materials = class_materials(entry["materials"], where);
+  return {class_id(entry["id"], where), std::move(info)};
 }
 
 }  // namespace
