@@ -218,8 +218,10 @@ Mesh manifold_mesh(const std::vector<Vec3>& points, const std::vector<Face>& fac
   // Fans in order of their point, then of their first corner (spokes are sorted by vertex).
   std::vector<int> fan_of(corners, -1), order(corners);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return faces[a / 3][a % 3] < faces[b / 3][b % 3]; });
+  // By point, then by corner: the order a stable sort gives, without its temporary buffer.
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::pair(faces[a / 3][a % 3], a) < std::pair(faces[b / 3][b % 3], b);
+  });
   Mesh mesh;
   std::vector<int> vertex_of_root(corners, -1);
   for (int c : order) {
