@@ -117,5 +117,6 @@ void bind_io(py::module_& m);
 void bind_gltf(py::module_& m);
 void bind_tiles(py::module_& m);
 void bind_surface(py::module_& m);
+void bind_weld(py::module_& m);
 
 }  // namespace semcollapse::bindings

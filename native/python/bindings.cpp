@@ -406,4 +406,5 @@ PYBIND11_MODULE(_core, m) {
   bind_gltf(m);
   bind_tiles(m);
   bind_surface(m);
+  bind_weld(m);
 }

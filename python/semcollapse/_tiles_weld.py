@@ -1,8 +1,6 @@
 """The weld of a tiled run: the tiles' pieces joined into one indexed mesh by the source ids of
-their locked vertices, and the corner fans that split a vertex a tile's half-edge mesh cannot hold
-(the weld joins them again).
-
-Kept apart and small: the weld is to move into the C++ core.
+their locked vertices (the core's one weld, semcollapse/weld.hpp), and the corner fans that split
+a vertex a tile's half-edge mesh cannot hold (the weld joins them again).
 """
 
 from __future__ import annotations
@@ -13,6 +11,7 @@ from typing import Any, Sequence
 import numpy as np
 import numpy.typing as npt
 
+from . import _core
 from ._arrays import FloatArray, IntArray, ShareArray
 
 @dataclass(frozen=True, eq=False)
@@ -72,20 +71,14 @@ class _Welded:
 
 def _weld(pieces: Sequence[_TilePiece]) -> _Welded:
     """One indexed mesh: vertices with the same source id are one, every other vertex stays its tile's."""
-    source = np.concatenate([tile.source for tile in pieces])
-    shared = source >= 0
-    ids, slot = np.unique(source[shared], return_inverse=True)
-    index = np.empty(len(source), np.int64)
-    index[shared] = slot
-    index[~shared] = len(ids) + np.arange(np.count_nonzero(~shared))
-    vertices = np.empty((len(ids) + np.count_nonzero(~shared), 3))
-    vertices[index] = np.concatenate([tile.vertices for tile in pieces])
     offsets = np.cumsum([0] + [len(tile.vertices) for tile in pieces])
-    faces = np.concatenate([index[tile.faces + offset] for tile, offset in zip(pieces, offsets)])
+    welded = _core.weld_by_id(np.concatenate([tile.vertices for tile in pieces]),
+                              np.concatenate([tile.faces + offset for tile, offset in zip(pieces, offsets)])
+                              .astype(np.int32),
+                              np.concatenate([tile.source for tile in pieces]).astype(np.int64), "shared_first")
     with_instances = all(tile.instances is not None for tile in pieces)
-    return _Welded(vertices=vertices, faces=faces.astype(np.int32),
+    return _Welded(vertices=welded["vertices"], faces=welded["faces"],
                    labels=np.concatenate([tile.labels for tile in pieces]),
                    instances=np.concatenate([tile.instances for tile in pieces]) if with_instances else None,
                    label_share=np.concatenate([tile.label_share for tile in pieces]),
                    point_counts=np.concatenate([tile.point_counts for tile in pieces]))
-

@@ -137,6 +137,16 @@ def test_weld_joins_shared_vertices_and_finds_tiles_whose_edges_clash():
     assert _clashing_tiles(single, tiles[:1], 1) == []
 
 
+def test_the_core_weld_refuses_ids_that_are_not_one_per_vertex_and_an_unknown_order():
+    vertices, faces = np.eye(3), np.array([[0, 1, 2]], np.int32)
+    with pytest.raises(ValueError, match="2 vertex ids for 3 vertices"):
+        sc._core.weld_by_id(vertices, faces, np.array([0, 0], np.int64), "shared_first")
+    with pytest.raises(ValueError, match="order must be"):
+        sc._core.weld_by_id(vertices, faces, np.array([0, 0, 1], np.int64), "sorted")
+    welded = sc._core.weld_by_id(vertices, faces, np.array([5, -1, 5], np.int64), "shared_first")
+    assert welded["new_index"].tolist() == [0, 1, 0] and welded["faces"].tolist() == [[0, 1, 0]]
+
+
 def test_a_tile_without_points_stays_as_it_is_unlabeled_and_without_confidence():
     vertices = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
     faces = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
