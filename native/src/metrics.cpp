@@ -119,6 +119,7 @@ Metrics evaluate(const Mesh& original, const PointCloud& cloud, const Mesh& resu
   for (const MeshEdge& edge : edges) {
     const std::vector<int>& around = edge.faces;
     if (around.size() > 2) ++m.non_manifold_edges;
+    if (around.size() == 1) ++m.border_edges;
     if (around.size() == 2 && result.face_labels[around[0]] != result.face_labels[around[1]])
       m.contour_length += (result.vertices[edge.vertices[0]] - result.vertices[edge.vertices[1]]).norm();
   }

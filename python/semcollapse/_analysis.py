@@ -37,6 +37,8 @@ class Metrics(Record):
     unknown_faces: int
     non_manifold_edges: int
     """Edges shared by more than two faces."""
+    border_edges: int
+    """Edges of one face: the borders of the surface."""
     degenerate_faces: int
     """Faces of (near) zero area."""
 

@@ -83,13 +83,14 @@ def test_evaluate_unknown_faces_count_as_wrong():
     assert (custom.unknown_faces, custom.wrong_point_percent) == (1, pytest.approx(50))
 
 
-def test_evaluate_counts_non_manifold_edges_and_degenerate_faces():
+def test_evaluate_counts_non_manifold_and_border_edges_and_degenerate_faces():
     # A fin standing on the diagonal makes it a three-face edge; face 3 lies on a line.
     vertices = np.vstack([SQUARE, [[0.5, 0.5, 1], [0.5, 0, 0]]])
     faces = np.array([[0, 1, 2], [0, 2, 3], [0, 2, 4], [0, 5, 1]])
     points = np.vstack([points_in(0.6, 0.9, 0.1, 0.3, 4), points_in(0.1, 0.3, 0.6, 0.9, 4)])
     metrics = sc.evaluate(SQUARE, SQUARE_FACES, points, [5] * 8, vertices, faces, [5, 5, 5, 5])
     assert (metrics.non_manifold_edges, metrics.degenerate_faces, metrics.faces) == (1, 1, 4)
+    assert metrics.border_edges == 7  # all but the diagonal and the edge 0-1 the line face shares
     assert metrics.contour_length == 0 and metrics.wrong_point_percent == 0
 
 
