@@ -13,18 +13,22 @@ from pathlib import Path
 TITLE = "# Results\n"
 
 
-def run_measured(command):
+def run_measured(command, stdout_path=None):
     """Runs a command; returns (wall seconds, CPU seconds (user + system), peak resident MiB).
+    Its output goes to the file stdout_path, if given.
 
     The peak comes from GNU time, which forks the command from its own small process: Linux
     carries a process's peak RSS across fork and exec, so a command forked from this Python
     would report this Python's peak whenever that is the larger."""
     with tempfile.NamedTemporaryFile("r") as peak:
         start = time.perf_counter()
+        stdout = open(stdout_path, "w") if stdout_path else subprocess.DEVNULL
         process = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", peak.name, *map(str, command)],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                                   stdout=stdout, stderr=subprocess.PIPE, text=True)
         _, status, usage = os.wait4(process.pid, 0)
         wall = time.perf_counter() - start
+        if stdout_path:
+            stdout.close()
         error = process.stderr.read()
         if os.waitstatus_to_exitcode(status) != 0:
             sys.exit(f"{' '.join(map(str, command))} failed:\n{error}")

@@ -138,7 +138,7 @@ void add_simplify_options(CLI::App& app, SimplifyArgs& a) {
                  "FILE is a classified cloud: simplify its first-surface mesh of cells this size (as semcollapse mesh)")
       ->option_text("CELL")->check(CLI::PositiveNumber)->group(input);
   app.add_option("--sample-density", a.sample_density,
-                 "a labeled mesh alone: points sampled on its faces per square unit [20 per mean face area]")
+                 "a labeled mesh alone: points sampled on its faces per square unit [40 per mean face area]")
       ->option_text("D")->check(CLI::PositiveNumber)->group(input);
   app.add_flag("--no-metrics", a.no_metrics, "skip evaluating the result against the input")->group(output);
   app.add_flag("--quiet", a.quiet, "no progress and no summary, errors only")->group(output);

@@ -55,10 +55,10 @@ TEST(SampleFaces, CountFollowsTheDensity) {
     const PointCloud cloud = sample_faces(mesh, {density, 1});
     EXPECT_NEAR(cloud.points.size(), density * area, 0.05 * density * area) << density;
   }
-  // The default: 20 points per face on average.
+  // The default: 40 points per face on average.
   const PointCloud cloud = sample_faces(mesh);
-  EXPECT_NEAR(cloud.points.size(), 20.0 * 200, 0.05 * 20 * 200);
-  EXPECT_NEAR(resolve_density(0, face_areas(mesh, Vec3(kX0, kY0, 0))), 20 / (area / 200), 1e-9);
+  EXPECT_NEAR(cloud.points.size(), 40.0 * 200, 0.05 * 40 * 200);
+  EXPECT_NEAR(resolve_density(0, face_areas(mesh, Vec3(kX0, kY0, 0))), 40 / (area / 200), 1e-9);
 }
 
 TEST(SampleFaces, NoTwoSamplesCloserThanThePoissonRadius) {
@@ -120,7 +120,7 @@ TEST(SampleFacesDatasets, SumCrop) {
   const Mesh mesh = read_mesh(file.string());
   ASSERT_EQ(mesh.face_labels.size(), 1973u);
   const PointCloud cloud = sample_faces(mesh);
-  EXPECT_NEAR(cloud.points.size(), 20.0 * 1973, 0.1 * 20 * 1973);
+  EXPECT_NEAR(cloud.points.size(), 40.0 * 1973, 0.1 * 40 * 1973);
   // Every label of the mesh is in the cloud, in about its share of the area.
   for (int label : {1, 2, 3}) EXPECT_GT(std::count(cloud.labels.begin(), cloud.labels.end(), label), 1000) << label;
 }

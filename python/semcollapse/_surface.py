@@ -52,10 +52,12 @@ def sample_faces(vertices: Any, faces: Any, face_labels: Any, *, density: float 
     Poisson-disk sampling, as the paper did with MeshLab: uniform random candidates by
     area (ten per point to keep), thinned greedily in a random order so that no two
     points are closer than the Poisson radius sqrt(0.57 / density), which leaves about
-    density points per square unit. density defaults to 20 points per face on average
-    (20 / the mean face area), the density the SUM case is scored with. Each point
+    density points per square unit. density defaults to 40 points per face on average
+    (40 / the mean face area), twice the density the SUM case is scored with: the run's
+    points place the label boundaries. Each point
     carries its face's label (label_property "label"), and its instance when
-    face_instances is given. The same seed gives the same points.
+    face_instances is given. The same seed gives the same points. A face repeating an earlier
+    face's three vertices is the same surface (the repair merges it): it is not sampled again.
     """
     vertices = _arrays.coordinates("vertices", vertices)
     faces = _arrays.faces("faces", faces, len(vertices))

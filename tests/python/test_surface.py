@@ -162,7 +162,7 @@ def test_sample_count_follows_the_density():
         cloud = sc.sample_faces(vertices, faces, labels, density=density)
         assert abs(len(cloud.points) - density * area) < 0.05 * density * area
     default = sc.sample_faces(vertices, faces, labels)
-    assert abs(len(default.points) - 20 * len(faces)) < 0.05 * 20 * len(faces)
+    assert abs(len(default.points) - 40 * len(faces)) < 0.05 * 40 * len(faces)
 
 
 def test_samples_keep_the_poisson_radius():
@@ -179,6 +179,20 @@ def test_samples_lie_on_their_faces_with_their_labels():
     local = cloud.points - [X0, Y0, 30]
     assert (local[:, :2] >= 0).all() and (local[:, :2] <= 20).all()
     np.testing.assert_allclose(local[:, 2], 0.1 * local[:, 0], atol=1e-6)
+    np.testing.assert_array_equal(cloud.labels, np.where(local[:, 0] < 10, 2, 6))
+    cells = np.minimum(local[:, :2] // 2, 9).astype(int)
+    np.testing.assert_array_equal(cloud.instances, 10 * cells[:, 1] + cells[:, 0])
+
+
+def test_a_repeated_face_is_sampled_once_with_the_first_faces_label():
+    vertices, faces, labels, quad = squares()
+    # Every face again, reversed and with another label and instance, as stacked duplicates come.
+    doubled = np.concatenate([faces, faces[:, ::-1]])
+    cloud = sc.sample_faces(vertices, doubled, np.concatenate([labels, labels + 100]), density=10,
+                            face_instances=np.concatenate([quad, quad + 1000]))
+    alone = sc.sample_faces(vertices, faces, labels, density=10, face_instances=quad)
+    assert abs(len(cloud.points) - len(alone.points)) < 0.01 * len(alone.points)
+    local = cloud.points - [X0, Y0, 30]
     np.testing.assert_array_equal(cloud.labels, np.where(local[:, 0] < 10, 2, 6))
     cells = np.minimum(local[:, :2] // 2, 9).astype(int)
     np.testing.assert_array_equal(cloud.instances, 10 * cells[:, 1] + cells[:, 0])
@@ -240,7 +254,7 @@ def test_sum_crop_cloud_labels_its_mesh_back(datasets):
         pytest.skip(f"{path} is absent")
     mesh = sc.read_mesh(path)
     cloud = sc.sample_faces(mesh.vertices, mesh.faces, mesh.face_labels)
-    assert abs(len(cloud.points) - 20 * len(mesh.faces)) < 0.1 * 20 * len(mesh.faces)
+    assert abs(len(cloud.points) - 40 * len(mesh.faces)) < 0.1 * 40 * len(mesh.faces)
     assert set(np.unique(cloud.labels)) == set(np.unique(mesh.face_labels))
     relabeled = sc.label_faces(mesh.vertices, mesh.faces, cloud.points, cloud.labels)
     agree = np.mean(relabeled == mesh.face_labels)

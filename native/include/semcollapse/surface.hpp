@@ -35,7 +35,7 @@ Mesh mesh_from_points(const PointCloud& cloud, const TinOptions& options = {});
 
 /// Poisson-disk samples of a labeled mesh's surface (sample_faces).
 struct SampleOptions {
-  /// Points per square unit of area; 0: 20 points per face on average (20 / mean face area).
+  /// Points per square unit of area; 0: 40 points per face on average (40 / mean face area).
   double density = 0;
   unsigned seed = 1;  ///< the same seed, the same points
 };
@@ -52,7 +52,8 @@ inline double poisson_radius(double density) { return std::sqrt(kPoissonPacking 
 /// poisson_radius(density): a candidate is kept when no kept one is closer (Euclidean, as
 /// MeshLab's Poisson-disk sampling), candidates taken in a random order within blocks of 32
 /// radii, block after block. Each point carries its face's label, and instance when the mesh
-/// has face_instances; points come face by face. InputError when the mesh has no face_labels,
+/// has face_instances; points come face by face. A face repeating an earlier face's three
+/// vertices is the same surface (the repair merges it into the earlier one): not sampled again. InputError when the mesh has no face_labels,
 /// no area, or the density is negative, NaN, infinite or would make more than 2 x 10^7 points.
 PointCloud sample_faces(const Mesh& mesh, const SampleOptions& options = {});
 

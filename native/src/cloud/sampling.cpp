@@ -120,6 +120,20 @@ std::vector<std::pair<std::array<std::int64_t, 3>, int>> face_blocks(const Mesh&
   return blocks;
 }
 
+/// A face repeating an earlier face's three vertices (in any order) is the same surface, which
+/// the repair merges into the earlier face: its area is set to 0, so that the surface is sampled
+/// once, with the earlier face's label and instance, not with both faces' mixed.
+void drop_repeated_faces(const Mesh& mesh, std::vector<double>& areas) {
+  std::vector<std::pair<Face, int>> keyed(mesh.faces.size());
+  for (std::size_t f = 0; f < keyed.size(); ++f) {
+    keyed[f] = {mesh.faces[f], static_cast<int>(f)};
+    std::sort(keyed[f].first.begin(), keyed[f].first.end());
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (std::size_t k = 1; k < keyed.size(); ++k)
+    if (keyed[k].first == keyed[k - 1].first) areas[keyed[k].second] = 0;
+}
+
 }  // namespace
 
 std::uint64_t random_bits(std::uint64_t seed, std::uint64_t stream, std::uint64_t i) {
@@ -170,7 +184,8 @@ PointCloud sample_faces(const Mesh& mesh, const SampleOptions& options) {
   if (mesh.face_labels.empty())
     throw InputError("the mesh has no face labels: each sample takes the label of its face");
   const Vec3 origin = bounding_box(mesh).centre();  // national grids keep their precision
-  const std::vector<double> areas = face_areas(mesh, origin);
+  std::vector<double> areas = face_areas(mesh, origin);
+  drop_repeated_faces(mesh, areas);
   double area = 0;
   for (double a : areas) area += a;
   if (!(area > 0 && std::isfinite(area))) throw InputError("the mesh has no area to sample");

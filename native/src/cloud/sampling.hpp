@@ -12,9 +12,11 @@ namespace semcollapse {
 
 /// Candidates drawn per sample expected: the greedy thinning keeps about one in this many.
 constexpr double kOversampling = 10;
-/// The default density puts this many points on a face of mean area: the SUM case's labeling
-/// and its wrong-point metric are scored with about 20 points per face.
-constexpr double kDefaultPointsPerFace = 20;
+/// The default density puts this many points on a face of mean area: twice the 20 points per
+/// face the SUM case is scored with, since the run's points, not the scoring ones, place the
+/// label boundaries (on the SUM crop at a quarter of its faces, scored against an independent
+/// cloud of 20 per face: 0.09 % wrong points when sampled at 20 per face, 0.02-0.03 % at 40-60).
+constexpr double kDefaultPointsPerFace = 40;
 /// The thinning goes through space in blocks this many Poisson radii wide, each in a random order.
 constexpr double kBlockRadii = 32;
 /// Most samples one call may make (density x area), some 80 bytes each while they are made.

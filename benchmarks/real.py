@@ -1,0 +1,206 @@
+#!/usr/bin/env python3
+"""Every case of ../shared/datasets/real/ (real meshes and real LiDAR), the one runner for real data.
+
+Each case is simplified by geometry-only (`--preset without_point_cloud`, its faces labeled by
+their points' majority at the end), the complete method with the paper's weights (the default)
+and `--preset urban`, and scored by `semcollapse evaluate` against the case's original mesh and
+scored cloud. The floor is the original mesh itself, its faces labeled by their points' majority
+(`label_faces`): the wrong points no simplification of it can avoid. Columns: what the run's
+repair did, wrong points, their excess over the floor, mean and max distance, each also against
+geometry-only's, non-manifold and border edges, CPU time (user + system, one thread) and peak
+memory of the simplification.
+
+The cases:
+- IGN LiDAR HD tiles: the cloud alone; its first-surface TIN (`semcollapse mesh --cell 0.5`) is
+  the original, simplified with the tile's points to a tenth of its faces;
+- CGAL's b9: the OFF mesh with the training file's labeled points (shifted into the mesh's frame;
+  its unlabeled points, -1, are left out), at a tenth;
+- the SUM crop: from its labeled mesh alone (a cloud sampled on the faces by the run), and with a
+  cloud sampled evenly on the faces by trimesh (`sample_surface_even`, 20 points per face, seed 1,
+  labels from the faces), at a quarter and a tenth; both scored against the trimesh cloud;
+- the 3DBAG block: the OBJ alone, its `o` objects as instances whose boundaries are kept
+  (`--boundaries instance`), at a tenth; scored against a cloud sampled on its faces.
+
+Inputs and finished runs are kept in --work, one JSON file per run: an interrupted benchmark
+resumes where it stopped (--fresh runs everything again). The whole St-Barthelemy tile takes
+the complete method many minutes: leave it out with --cases.
+
+usage: benchmarks/real.py [--build DIR] [--data DIR] [--work DIR] [--cases a,b] [--methods a,b] [--fresh]
+"""
+import argparse
+import json
+import os
+import re
+import sys
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from results_md import Table, evaluate, run_measured, write_table
+
+ROOT = Path(__file__).resolve().parents[1]
+METHODS = {"geometry-only": ["--preset", "without_point_cloud"], "complete": [], "urban": ["--preset", "urban"]}
+B9_SHIFT = (596693.5, 243676.0, 85.3436)  # b9_training.ply's georeference, off the mesh's centred frame
+
+
+@dataclass
+class Inputs:
+    """A case's files: the original mesh, the cloud given to the run (None: the mesh alone) and
+    the cloud it is scored against."""
+
+    original: Path
+    points: Path | None
+    scored: Path
+    floor: bool = True  # the scored cloud's labels mean something for this mesh
+
+
+@dataclass
+class Case:
+    name: str
+    prepare: object  # (sc, cli, data, work) -> Inputs
+    ratio: float
+    flags: list = field(default_factory=list)
+
+
+def ign_tile(file):
+    def prepare(sc, cli, data, work):
+        tin = work / f"{Path(file).stem}_tin.ply"
+        if not tin.is_file():
+            run_measured([cli, "mesh", data / file, "-o", tin, "--cell", "0.5", "--quiet"])
+        return Inputs(tin, data / file, data / file)
+    return prepare
+
+
+def b9(sc, cli, data, work):
+    points = work / "b9_labeled.ply"
+    if not points.is_file():
+        cloud = sc.read_points(data / "cgal_b9" / "b9_training.ply")
+        labeled = cloud.labels >= 0
+        sc.write_points(points, cloud.points[labeled] - np.array(B9_SHIFT), cloud.labels[labeled])
+    return Inputs(data / "cgal_b9" / "b9_mesh.off", points, points)
+
+
+def sum_cloud(sc, data, work):
+    """The SUM crop's cloud sampled by trimesh, independently of semcollapse's own sampling."""
+    points = work / "sum_trimesh.ply"
+    if not points.is_file():
+        import trimesh
+
+        mesh = sc.read_mesh(data / "sum_crop" / "tiny_test_c.ply")
+        surface = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+        samples, face = trimesh.sample.sample_surface_even(surface, 20 * len(mesh.faces), seed=1)
+        sc.write_points(points, samples, mesh.face_labels[face])
+    return points
+
+
+def sum_alone(sc, cli, data, work):
+    return Inputs(data / "sum_crop" / "tiny_test_c.ply", None, sum_cloud(sc, data, work))
+
+
+def sum_with_cloud(sc, cli, data, work):
+    cloud = sum_cloud(sc, data, work)
+    return Inputs(data / "sum_crop" / "tiny_test_c.ply", cloud, cloud)
+
+
+def bag(sc, cli, data, work):
+    points = work / "3dbag_sampled.ply"
+    if not points.is_file():
+        mesh = sc.read_mesh(data / "3dbag_gelderseplein.obj")
+        cloud = sc.sample_faces(mesh.vertices, mesh.faces, np.zeros(len(mesh.faces), np.int32))
+        sc.write_points(points, cloud.points, cloud.labels)
+    return Inputs(data / "3dbag_gelderseplein.obj", None, points, floor=False)
+
+
+CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1),
+         Case("ign_building_50m", ign_tile("ign_building_50m.laz"), 0.1),
+         Case("ign_water_50m", ign_tile("ign_water_50m.laz"), 0.1),
+         Case("ign_stbarth_100m", ign_tile("ign_stbarth_100m.laz"), 0.1),
+         Case("cgal_b9", b9, 0.1),
+         Case("sum_alone_quarter", sum_alone, 0.25), Case("sum_alone_tenth", sum_alone, 0.1),
+         Case("sum_cloud_quarter", sum_with_cloud, 0.25), Case("sum_cloud_tenth", sum_with_cloud, 0.1),
+         Case("3dbag_gelderseplein", bag, 0.1, ["--boundaries", "instance"])]
+
+
+def floor(sc, cli, inputs, work, name):
+    """The wrong-point % of the original mesh labeled by its points' majority."""
+    record = work / f"floor_{name}.json"
+    if not record.is_file():
+        mesh, cloud = sc.read_mesh(inputs.original), sc.read_points(inputs.scored)
+        labeled = work / f"floor_{name}.ply"
+        sc.write_mesh(labeled, mesh.vertices, mesh.faces, sc.label_faces(mesh.vertices, mesh.faces, cloud.points,
+                                                                         cloud.labels), double_precision=True)
+        record.write_text(json.dumps(evaluate(cli, inputs.original, inputs.scored, labeled)["wrong_point_percent"]))
+    return json.loads(record.read_text())
+
+
+def measure(args, sc, cli, case, method):
+    """One run's figures, from --work when an earlier run left them."""
+    record = args.work / f"run_{case.name}_{method}.json"
+    if record.is_file() and not args.fresh:
+        return json.loads(record.read_text())
+    inputs = case.prepare(sc, cli, args.data, args.work)
+    out, summary = args.work / f"{case.name}_{method}.ply", args.work / f"{case.name}_{method}.txt"
+    command = [cli, "simplify", inputs.original, *([inputs.points] if inputs.points else []), "-o", out,
+               "--ratio", case.ratio, "--no-metrics", "--threads", "1", *case.flags, *METHODS[method]]
+    _, cpu, peak = run_measured(command, stdout_path=summary)
+    repaired = re.search(r"^repaired:\s*(.*)$", summary.read_text(), re.M)
+    metrics = evaluate(cli, inputs.original, inputs.scored, out)
+    original = sc.read_mesh(inputs.original)
+    figures = dict(case=case.name, method=method, input_faces=len(original.faces),
+                   points=len(sc.read_points(inputs.scored).points), repaired=repaired[1] if repaired else "-",
+                   floor=floor(sc, cli, inputs, args.work, case.name) if inputs.floor else None,
+                   wrong=metrics["wrong_point_percent"], mean=metrics["mean_distance"], max=metrics["max_distance"],
+                   faces=metrics["faces"], non_manifold=metrics["non_manifold_edges"], border=metrics["border_edges"],
+                   cpu=cpu, peak=peak)
+    record.write_text(json.dumps(figures, indent=1))
+    return figures
+
+
+def cells(f, geometry_only):
+    g = geometry_only or f
+    excess = f"{f['wrong'] - f['floor']:+.2f}" if f["floor"] is not None else "-"
+    return (f["case"], f"{f['input_faces']} / {f['points']}", f["repaired"], f["method"], f["faces"],
+            f"{f['wrong']:.3f}", "-" if f["floor"] is None else f"{f['floor']:.3f}", excess,
+            f"{f['mean']:.4f} ({f['mean'] / g['mean']:.2f}x)", f"{f['max']:.3f}",
+            f"{f['non_manifold']} / {f['border']}", f"{f['cpu']:.1f} ({f['cpu'] / g['cpu']:.1f}x)", f"{f['peak']:.0f}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", type=Path, default=Path(os.environ.get("SEMCOLLAPSE_BUILD", ROOT / "build")))
+    parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "datasets" / "real")
+    parser.add_argument("--work", type=Path, default=Path(tempfile.gettempdir()) / "semcollapse-real",
+                        help="inputs made from the data and finished runs (kept: a new run resumes)")
+    parser.add_argument("--cases", default=",".join(c.name for c in CASES), help="comma-separated case names")
+    parser.add_argument("--methods", default=",".join(METHODS), help="comma-separated: " + ", ".join(METHODS))
+    parser.add_argument("--fresh", action="store_true", help="run again what --work already holds")
+    parser.add_argument("--out", type=Path, default=ROOT / "docs" / "results.md")
+    args = parser.parse_args()
+    cli = args.build / "bin" / "semcollapse"
+    if not cli.exists():
+        sys.exit(f"real: {cli} not found: run scripts/setup.sh first")
+    if not args.data.is_dir():
+        sys.exit(f"real: {args.data} not found: the real datasets are not on this machine")
+    sys.path.insert(0, str(args.build / "python"))
+    import semcollapse as sc
+
+    args.work.mkdir(parents=True, exist_ok=True)
+    chosen = args.cases.split(",")
+    table = Table("case", "input faces / scored points", "repaired", "method", "faces", "wrong %", "floor %",
+                  "excess over floor (pp)", "mean dist (vs geometry-only)", "max dist", "non-manifold / border edges",
+                  "CPU s (vs geometry-only)", "peak MiB")
+    for case in (c for c in CASES if c.name in chosen):
+        geometry_only = None
+        for method in args.methods.split(","):
+            figures = measure(args, sc, cli, case, method)
+            geometry_only = geometry_only or (figures if method == "geometry-only" else None)
+            table.add(*cells(figures, geometry_only))
+    write_table(args.out, "real", "Real data", " on `../shared/datasets/real/` (see the module's docstring for the "
+                "cases), one thread. Wrong points and their excess over the floor in percentage points of the "
+                "scored cloud; distances in the data's units (metres); x: the ratio to geometry-only's.", table)
+
+
+if __name__ == "__main__":
+    main()
