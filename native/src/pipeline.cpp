@@ -192,9 +192,18 @@ Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, co
   return mesh;
 }
 
-/// The method on a mesh the half-edge mesh accepts (manifold sheets).
+/// Per TriMesh vertex, the weld group of its input vertex (`weld_group`: one per input vertex, or empty).
+std::vector<int> vertex_groups(const std::vector<int>& input_vertex, const std::vector<int>& weld_group) {
+  std::vector<int> groups;
+  if (weld_group.empty()) return groups;
+  for (const int v : input_vertex) groups.push_back(weld_group[v]);
+  return groups;
+}
+
+/// The method on a mesh the half-edge mesh accepts (manifold sheets). `weld_group` (empty, or
+/// one per vertex): the locked vertices welded into one after the run share an id >= 0.
 Result simplify_sheets(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress,
-                       const std::vector<char>& locked) {
+                       const std::vector<char>& locked, const std::vector<int>& weld_group = {}) {
   Progress quiet;
   if (!progress) progress = &quiet;
   Result result;
@@ -226,7 +235,8 @@ Result simplify_sheets(const Mesh& input, const PointCloud& cloud, const Params&
   stats.faces_after_division = tri.n_faces();
   stats.seconds_division = clock.lap();
 
-  const CollapseStats collapse = collapse_edges(tri, labeled, svm_points, params, input.faces.size(), progress, locks);
+  const CollapseStats collapse = collapse_edges(tri, labeled, svm_points, params, input.faces.size(), progress, locks,
+                                                vertex_groups(input_vertex, weld_group));
   stats.collapses = collapse.collapses;
   stats.svm_fits = collapse.svm_fits;
   stats.direct_searches = collapse.direct_searches;
@@ -299,7 +309,10 @@ Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params
   Params run = params;
   if (run.target_edges > 0)
     run.target_edges += tally_edges(repaired.mesh).edges - tally_edges(weld_vertices(repaired.mesh, repaired.locked)).edges;
-  Result result = simplify_sheets(repaired.mesh, cloud, run, progress, locks);
+  std::vector<int> weld_group(locks.size(), -1);  // a split vertex's copies: its input vertex
+  for (std::size_t v = 0; v < weld_group.size(); ++v)
+    if (repaired.locked[v]) weld_group[v] = repaired.source_vertex[v];
+  Result result = simplify_sheets(repaired.mesh, cloud, run, progress, locks, weld_group);
   if (repaired.report.vertex_copies > 0) result.mesh = weld_vertices(result.mesh, split_copies(result.mesh, repaired));
   result.stats.input_faces = input.faces.size();
   result.stats.repaired = repaired.report.summary();

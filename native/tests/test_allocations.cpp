@@ -51,8 +51,9 @@ TEST(Allocations, CostingACandidateAllocatesNothingOnceWarm) {
   labeled.assign(associate(TriangleIndex(grid.vertices, grid.faces), cloud.points, 1));
   const Params params;
   labeled.label_all(mesh, params);
-  const std::vector<char> free_vertices;  // Legality keeps a reference
-  const Legality legality(mesh, params, free_vertices);
+  const std::vector<char> free_vertices;  // Legality keeps references
+  const std::vector<int> no_groups;
+  const Legality legality(mesh, params, free_vertices, no_groups);
   const CollapseCost cost(mesh, &labeled, params);
   Star star;
   CostScratch scratch;

@@ -160,8 +160,9 @@ TEST(Placement, TheLabelPlanesOfADenseStarTrainOnTheCostedSample) {
   params.svm_max_error = 0;  // every fit counts as poor: the direct search runs too
   const std::vector<char> svm_points(dense.cloud.points.size(), 1);
   const Placement placement(dense.mesh, &dense.labeled, svm_points, params);
-  const std::vector<char> unlocked;  // Legality keeps a reference to the locks
-  const Legality legality(dense.mesh, params, unlocked);
+  const std::vector<char> unlocked;  // Legality keeps references to the locks
+  const std::vector<int> no_groups;
+  const Legality legality(dense.mesh, params, unlocked, no_groups);
   PlacementScratch scratch;
   placement.propose(star, legality, scratch);
   EXPECT_EQ(placement.svm_fits(), 1u);

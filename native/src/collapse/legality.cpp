@@ -44,8 +44,9 @@ bool collapse_ok(const TriMesh& m, HalfedgeHandle h) {
   return true;
 }
 
-Legality::Legality(const TriMesh& mesh, const Params& params, const std::vector<char>& locked)
-    : mesh_(mesh), locked_(locked), cos_max_fold_(std::cos(params.max_fold_angle * M_PI / 180)) {
+Legality::Legality(const TriMesh& mesh, const Params& params, const std::vector<char>& locked,
+                   const std::vector<int>& weld_group)
+    : mesh_(mesh), locked_(locked), weld_group_(weld_group), cos_max_fold_(std::cos(params.max_fold_angle * M_PI / 180)) {
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (auto v : mesh.vertices()) {
     lo = lo.cwiseMin(to_eigen(mesh.point(v)));
@@ -55,7 +56,28 @@ Legality::Legality(const TriMesh& mesh, const Params& params, const std::vector<
 }
 
 bool Legality::removable(HalfedgeHandle h) const {
-  return !locked(mesh_.from_vertex_handle(h)) && collapse_ok(mesh_, h);
+  const VertexHandle v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+  return !locked(v0) && collapse_ok(mesh_, h) && welds_apart(v0, v1);
+}
+
+bool Legality::welds_apart(VertexHandle v0, VertexHandle v1) const {
+  const int group1 = weld_group(v1);
+  for (auto a : mesh_.vv_range(v0)) {
+    if (a == v1 || (!locked(a) && group1 < 0)) continue;
+    const int group = weld_group(a);
+    bool adjacent = false, same_group = false;
+    for (auto b : mesh_.vv_range(v1)) {
+      adjacent = adjacent || a == b;
+      same_group = same_group || (group >= 0 && b != a && weld_group(b) == group);
+    }
+    if (adjacent) continue;
+    if (same_group || (locked(a) && locked(v1))) return false;
+    // The new edge (v1, a) is (v1's copy, a) in the weld: a must not neighbour a copy already.
+    if (group1 >= 0)
+      for (auto b : mesh_.vv_range(a))
+        if (b != v0 && b != v1 && weld_group(b) == group1) return false;
+  }
+  return true;
 }
 
 bool Legality::placement_ok(const Vec3& v, const Star& s) const {

@@ -51,12 +51,12 @@ struct QueueEntry {
 class CollapseLoop {
  public:
   CollapseLoop(TriMesh& mesh, LabeledFaces& labeled, const std::vector<char>& svm_points, const Params& params,
-               Progress* progress, const std::vector<char>& locked)
+               Progress* progress, const std::vector<char>& locked, const std::vector<int>& weld_group)
       : m_(mesh),
         labeled_(params.use_point_cloud && !labeled.empty() ? &labeled : nullptr),
         params_(params),
         progress_(progress),
-        legality_(mesh, params, locked),
+        legality_(mesh, params, locked, weld_group),
         placement_(mesh, labeled_, svm_points, params),
         cost_(mesh, labeled_, params, &unsampled_),
         pool_(thread_count(params.threads)),
@@ -253,8 +253,8 @@ VertexHandle CollapseLoop::apply(const Candidate& c) {
 
 CollapseStats collapse_edges(TriMesh& mesh, LabeledFaces& labeled, const std::vector<char>& svm_points,
                              const Params& params, std::size_t input_faces, Progress* progress,
-                             const std::vector<char>& locked) {
-  return CollapseLoop(mesh, labeled, svm_points, params, progress, locked).run(input_faces);
+                             const std::vector<char>& locked, const std::vector<int>& weld_group) {
+  return CollapseLoop(mesh, labeled, svm_points, params, progress, locked, weld_group).run(input_faces);
 }
 
 }  // namespace semcollapse

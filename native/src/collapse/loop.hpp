@@ -30,9 +30,11 @@ struct CollapseStats {
 /// and keeps its state up to date; `svm_points` flags the points the SVM uses.
 /// `input_faces` is the face count target_ratio refers to. `locked` flags
 /// vertices by index (past its end: free): no collapse moves or removes a
-/// locked vertex. Deleted elements are left for garbage collection.
+/// locked vertex, nor makes an edge the weld at them would crowd (Legality;
+/// `weld_group`: which locked vertices the weld joins). Deleted elements are left
+/// for garbage collection.
 CollapseStats collapse_edges(TriMesh& mesh, LabeledFaces& labeled, const std::vector<char>& svm_points,
                              const Params& params, std::size_t input_faces, Progress* progress,
-                             const std::vector<char>& locked = {});
+                             const std::vector<char>& locked = {}, const std::vector<int>& weld_group = {});
 
 }  // namespace semcollapse
