@@ -55,6 +55,7 @@ sc::PointCloud read_labeled_points(const std::string& path, const sc::PointReadO
     std::cout << "points: " << cloud.points.size() << ", labels from property '" << cloud.label_property << "' ("
               << classes.size() << " classes)";
     if (!cloud.instance_property.empty()) std::cout << ", instances from '" << cloud.instance_property << "'";
+    if (cloud.withheld > 0) std::cout << "; " << cloud.withheld << " flagged withheld, left out";
     std::cout << "\n";
   }
   return cloud;

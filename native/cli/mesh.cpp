@@ -52,10 +52,10 @@ void add_mesh_options(CLI::App& app, MeshArgs& a) {
 const char* const kMeshUsage =
     "usage: semcollapse mesh POINTS -o MESH.ply [options]\n"
     "\n"
-    "A mesh for a classified cloud that has none (LiDAR): the first surface of POINTS (PLY or LAS),\n"
+    "A mesh for a classified cloud that has none (LiDAR): the first surface of POINTS (PLY, LAS, LAZ),\n"
     "the highest point of each grid cell in x/y, Delaunay-triangulated in x/y, facing up. The\n"
-    "vertices are input points, coordinates unchanged. Noise (ASPRS 7 and 18) never builds it\n"
-    "(points flagged withheld in LAS are read as their class: the reader keeps no flags).\n";
+    "vertices are input points, coordinates unchanged. Noise (ASPRS 7 and 18) never builds it;\n"
+    "LAS/LAZ points flagged withheld are left out on reading (the LAS specification's deleted points).\n";
 
 /// "7,18" as labels; "none" or "" as none.
 std::vector<int> parse_labels(const std::string& text) {

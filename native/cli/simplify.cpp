@@ -154,12 +154,12 @@ const char* const kSimplifyUsage =
     "       semcollapse simplify POINTS --mesh-from-points CELL -o OUT ...   (a classified cloud alone)\n"
     "       semcollapse simplify MESH -o OUT ...                             (a mesh with face labels alone)\n"
     "\n"
-    "Simplifies the triangle mesh MESH (PLY) guided by the labeled point cloud POINTS (PLY or LAS)\n"
-    "into a structured mesh: one continuous mesh whose faces each carry one label (PLY face\n"
-    "properties label, instance when the points have instances, and a class colour) and whose\n"
-    "edges follow the label boundaries. Defaults, in brackets, are the paper's. The collapse cost\n"
-    "is C = alpha Cg + beta Cs + gamma Cc + delta Cp (eq. 13); the first stopping criterion reached\n"
-    "stops the run (at least one is needed).\n";
+    "Simplifies the triangle mesh MESH (PLY, OBJ, OFF, STL, glTF/glb; repaired on reading) guided\n"
+    "by the labeled point cloud POINTS (PLY, LAS, LAZ) into a structured mesh: one continuous mesh\n"
+    "whose faces each carry one label (PLY face properties label, instance when the points have\n"
+    "instances, and a class colour) and whose edges follow the label boundaries. Defaults, in\n"
+    "brackets, are the paper's. The collapse cost is C = alpha Cg + beta Cs + gamma Cc + delta Cp\n"
+    "(eq. 13); the first stopping criterion reached stops the run (at least one is needed).\n";
 
 void print_summary(const sc::Mesh& input, const sc::Result& result, const std::string& output, double seconds) {
   const sc::RunStats& s = result.stats;

@@ -275,6 +275,7 @@ void bind_io(py::module_& m) {
         d["instances"] = from_ints(cloud.instances);
         d["label_property"] = cloud.label_property;
         d["instance_property"] = cloud.instance_property;
+        d["withheld"] = cloud.withheld;
         return d;
       },
       py::arg("path"), py::arg("label_property"), py::arg("instance_property"));

@@ -60,6 +60,8 @@ class PointCloud(Record):
     """The file's property the labels were read from."""
     instance_property: str | None
     """The file's property the instances were read from, or None."""
+    withheld: int = 0
+    """Points the file flags withheld (LAS, LAZ), left out: the LAS specification's deleted points."""
 
 
 def _existing(path: PathLike) -> str:

@@ -38,8 +38,11 @@ def write_las(path, points, labels, point_format=6, version="1.4", flags=None):
 
 
 def laspy_points(path):
+    """The points laspy reads, but those flagged withheld."""
     las = laspy.read(str(path), laz_backend=laspy.LazBackend.Lazrs)
-    return np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)]), np.asarray(las.classification)
+    kept = ~np.asarray(las.withheld, bool)
+    points = np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)])
+    return points[kept], np.asarray(las.classification)[kept]
 
 
 def random_cloud(count, max_label, seed=3):
@@ -61,7 +64,9 @@ def test_laz_reads_as_its_las_and_as_laspy(tmp_path, point_format, version):
     reference_points, reference_labels = laspy_points(laz)
     np.testing.assert_array_equal(from_laz.points, reference_points)
     np.testing.assert_array_equal(from_laz.labels, reference_labels)
-    np.testing.assert_array_equal(from_laz.labels, labels)  # the flags stay out of the labels
+    np.testing.assert_array_equal(from_laz.labels, labels[flags])  # the flags stay out of the labels
+    # Withheld points (~flags) are left out, and counted.
+    assert from_laz.withheld == from_las.withheld == np.count_nonzero(~flags) > 0
     assert (from_laz.label_property, from_laz.instances, from_laz.instance_property) == ("classification", None, None)
 
 

@@ -36,6 +36,8 @@ struct PointCloud {
   std::vector<int> instances;
   std::string label_property;     ///< the property the labels were read from
   std::string instance_property;  ///< empty when there are no instances
+  /// Points the file flags withheld (LAS, LAZ), left out: the LAS specification's deleted points.
+  std::size_t withheld = 0;
 };
 
 /// Largest coordinate magnitude accepted. Far below overflow on purpose: squared

@@ -96,7 +96,11 @@ PointCloud start_las_cloud(const std::string& path, const LasLayout& layout, con
 }
 
 void add_las_point(PointCloud& cloud, const LasLayout& layout, const std::array<std::int32_t, 3>& xyz,
-                   std::uint8_t classification) {
+                   std::uint8_t classification, bool withheld) {
+  if (withheld) {
+    ++cloud.withheld;
+    return;
+  }
   Vec3 p;
   for (int axis = 0; axis < 3; ++axis) p[axis] = xyz[axis] * layout.scale[axis] + layout.offset[axis];
   cloud.points.push_back(p);
@@ -111,11 +115,15 @@ PointCloud read_las_points(const std::string& path, const std::string& bytes,
   if (layout.compressed) return read_laz_points(path, bytes, options);  // records of no fixed size
   PointCloud cloud = start_las_cloud(path, layout, options, layout.count);
   const std::size_t class_at = layout.format <= 5 ? 15 : 16;
+  // The withheld flag: bit 7 of the classification byte (formats 0-5), or bit 2 of the
+  // classification flags byte before the class (formats 6-10).
+  const std::uint8_t withheld_bit = layout.format <= 5 ? 0x80 : 0x04;
   for (std::uint64_t i = 0; i < layout.count; ++i) {
     const char* record = bytes.data() + layout.data_offset + i * layout.record_length;
     const std::array<std::int32_t, 3> xyz = {field<std::int32_t>(record), field<std::int32_t>(record + 4),
                                              field<std::int32_t>(record + 8)};
-    add_las_point(cloud, layout, xyz, field<std::uint8_t>(record + class_at));
+    add_las_point(cloud, layout, xyz, field<std::uint8_t>(record + class_at),
+                  (field<std::uint8_t>(record + 15) & withheld_bit) != 0);
   }
   return cloud;
 }

@@ -231,11 +231,11 @@ std::vector<U8*> item_pointers(const LASzip& laszip, laszip_point& point, std::v
   return items;
 }
 
-/// The points, decompressed: positions and classes only (layered compression skips the rest).
+/// The points, decompressed: positions, classes and flags only (layered compression skips the rest).
 void decode(const Reader& r, const LASzip& laszip, PointCloud& cloud) {
   const U32 selective = laszip.compressor == LASZIP_COMPRESSOR_LAYERED_CHUNKED
                             ? LASZIP_DECOMPRESS_SELECTIVE_CHANNEL_RETURNS_XY | LASZIP_DECOMPRESS_SELECTIVE_Z |
-                                  LASZIP_DECOMPRESS_SELECTIVE_CLASSIFICATION
+                                  LASZIP_DECOMPRESS_SELECTIVE_CLASSIFICATION | LASZIP_DECOMPRESS_SELECTIVE_FLAGS
                             : LASZIP_DECOMPRESS_SELECTIVE_ALL;
   LASreadPoint reader(selective);
   if (!reader.setup(laszip.num_items, laszip.items, &laszip))
@@ -256,7 +256,8 @@ void decode(const Reader& r, const LASzip& laszip, PointCloud& cloud) {
   for (std::uint64_t i = 0; i < r.layout.count; ++i) {
     if (!reader.read(items.data())) throw failed(i);  // it catches what its decoders throw
     add_las_point(cloud, r.layout, {point.X, point.Y, point.Z},
-                  legacy ? point.classification : point.extended_classification);
+                  legacy ? point.classification : point.extended_classification,
+                  point.withheld_flag != 0);  // both decoders set it, for formats 6-10 too
   }
   if (!reader.check_end()) throw failed(r.layout.count);
 }
