@@ -1,7 +1,10 @@
 // Legality and counts of the edge-collapse loop, on generated height fields.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <set>
+#include <utility>
 
 #include "collapse/loop.hpp"
 #include "mesh/geometry.hpp"
@@ -109,4 +112,59 @@ TEST(Collapse, CancelThrows) {
   Progress progress;
   progress.cancel();
   EXPECT_THROW(collapse_edges(tri, none, {}, params, input.faces.size(), &progress), Cancelled);
+}
+
+namespace {
+
+/// (vertex, group) where the vertex neighbours two vertices of the weld group: the weld would make
+/// its two edges to them one.
+std::set<std::pair<int, int>> crowded_by_weld(const TriMesh& mesh, const std::vector<int>& group) {
+  std::set<std::pair<int, int>> crowded;
+  for (auto w : mesh.vertices()) {
+    if (mesh.status(w).deleted()) continue;
+    std::set<int> seen;
+    for (auto a : mesh.vv_range(w))
+      if (group[a.idx()] >= 0 && !seen.insert(group[a.idx()]).second) crowded.insert({w.idx(), group[a.idx()]});
+  }
+  return crowded;
+}
+
+std::set<std::pair<int, int>> locked_pairs(const TriMesh& mesh, const std::vector<char>& locked) {
+  std::set<std::pair<int, int>> pairs;
+  for (auto e : mesh.edges()) {
+    if (mesh.status(e).deleted()) continue;
+    const auto h = mesh.halfedge_handle(e, 0);
+    const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+    if (locked[a] && locked[b]) pairs.insert(std::minmax(a, b));
+  }
+  return pairs;
+}
+
+}  // namespace
+
+TEST(Collapse, KeepsTheWeldApart) {
+  // Two columns of locked vertices (i = 10 and i = 20): no new edge may join two of them. They are
+  // also welded in pairs after the run, as a repair's copies (one weld group per row, apart and
+  // without a common neighbour): no vertex may come to neighbour both of a pair, which the weld
+  // would make one edge.
+  const int n = 30;
+  const Mesh input = test::height_field(n, 10, test::bumps);
+  TriMesh tri = to_trimesh(input);
+  std::vector<char> locked(input.vertices.size(), 0);
+  std::vector<int> group(input.vertices.size(), -1);
+  for (int v = 0; v < static_cast<int>(input.vertices.size()); ++v) {
+    const int i = v % (n + 1), j = v / (n + 1);
+    locked[v] = i == 10 || i == 20;
+    if (locked[v]) group[v] = j;
+  }
+  const auto pairs_before = locked_pairs(tri, locked);
+  ASSERT_TRUE(crowded_by_weld(tri, group).empty());
+  LabeledFaces none(kNoPoints, kNoLabels);
+  Params params = preset("without_point_cloud");
+  params.target_ratio = 0.1;
+  const CollapseStats stats = collapse_edges(tri, none, {}, params, input.faces.size(), nullptr, locked, group);
+  EXPECT_GT(stats.collapses, 500u);
+  const auto pairs_after = locked_pairs(tri, locked);
+  EXPECT_TRUE(std::includes(pairs_before.begin(), pairs_before.end(), pairs_after.begin(), pairs_after.end()));
+  EXPECT_TRUE(crowded_by_weld(tri, group).empty());
 }
