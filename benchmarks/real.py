@@ -5,10 +5,11 @@ Each case is simplified by geometry-only (`--preset without_point_cloud`, its fa
 their points' majority at the end), the complete method with the paper's weights (the default)
 and `--preset urban`, and scored by `semcollapse evaluate` against the case's original mesh and
 scored cloud. The floor is the original mesh itself, its faces labeled by their points' majority
-(`label_faces`): the wrong points no simplification of it can avoid. Columns: what the run's
-repair did, wrong points, their excess over the floor, mean and max distance, each also against
-geometry-only's, non-manifold and border edges, CPU time (user + system, one thread) and peak
-memory of the simplification.
+(`label_faces`, as `evaluate` reports it): the wrong points no simplification of it can avoid.
+Columns: what the run's repair did, the points its surface band left out, wrong points (all, on
+and off the original surface) and their excess over the floor, mean and max distance, each also
+against geometry-only's, non-manifold and border edges, CPU time (user + system, one thread) and
+peak memory of the simplification.
 
 The cases:
 - IGN LiDAR HD tiles: the cloud alone; its first-surface TIN (`semcollapse mesh --cell 0.5`) is
@@ -53,7 +54,6 @@ class Inputs:
     original: Path
     points: Path | None
     scored: Path
-    floor: bool = True  # the scored cloud's labels mean something for this mesh
 
 
 @dataclass
@@ -110,7 +110,7 @@ def bag(sc, cli, data, work):
         mesh = sc.read_mesh(data / "3dbag_gelderseplein.obj")
         cloud = sc.sample_faces(mesh.vertices, mesh.faces, np.zeros(len(mesh.faces), np.int32))
         sc.write_points(points, cloud.points, cloud.labels)
-    return Inputs(data / "3dbag_gelderseplein.obj", None, points, floor=False)
+    return Inputs(data / "3dbag_gelderseplein.obj", None, points)
 
 
 CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1),
@@ -123,18 +123,6 @@ CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1),
          Case("3dbag_gelderseplein", bag, 0.1, ["--boundaries", "instance"])]
 
 
-def floor(sc, cli, inputs, work, name):
-    """The wrong-point % of the original mesh labeled by its points' majority."""
-    record = work / f"floor_{name}.json"
-    if not record.is_file():
-        mesh, cloud = sc.read_mesh(inputs.original), sc.read_points(inputs.scored)
-        labeled = work / f"floor_{name}.ply"
-        sc.write_mesh(labeled, mesh.vertices, mesh.faces, sc.label_faces(mesh.vertices, mesh.faces, cloud.points,
-                                                                         cloud.labels), double_precision=True)
-        record.write_text(json.dumps(evaluate(cli, inputs.original, inputs.scored, labeled)["wrong_point_percent"]))
-    return json.loads(record.read_text())
-
-
 def measure(args, sc, cli, case, method):
     """One run's figures, from --work when an earlier run left them."""
     record = args.work / f"run_{case.name}_{method}.json"
@@ -145,24 +133,25 @@ def measure(args, sc, cli, case, method):
     command = [cli, "simplify", inputs.original, *([inputs.points] if inputs.points else []), "-o", out,
                "--ratio", case.ratio, "--no-metrics", "--threads", "1", *case.flags, *METHODS[method]]
     _, cpu, peak = run_measured(command, stdout_path=summary)
-    repaired = re.search(r"^repaired:\s*(.*)$", summary.read_text(), re.M)
+    text = summary.read_text()
+    repaired = re.search(r"^repaired:\s*(.*)$", text, re.M)
+    band = re.search(r"^band:\s*(\d+) points beyond (\S+)", text, re.M)
     metrics = evaluate(cli, inputs.original, inputs.scored, out)
-    original = sc.read_mesh(inputs.original)
-    figures = dict(case=case.name, method=method, input_faces=len(original.faces),
+    figures = dict(case=case.name, method=method, input_faces=len(sc.read_mesh(inputs.original).faces),
                    points=len(sc.read_points(inputs.scored).points), repaired=repaired[1] if repaired else "-",
-                   floor=floor(sc, cli, inputs, args.work, case.name) if inputs.floor else None,
-                   wrong=metrics["wrong_point_percent"], mean=metrics["mean_distance"], max=metrics["max_distance"],
-                   faces=metrics["faces"], non_manifold=metrics["non_manifold_edges"], border=metrics["border_edges"],
-                   cpu=cpu, peak=peak)
+                   band=f"{band[1]} beyond {float(band[2]):.2f}" if band else "-",
+                   floor=metrics["floor_wrong_point_percent"], wrong=metrics["wrong_point_percent"],
+                   on=metrics["on_surface_wrong_point_percent"], off=metrics["off_surface_wrong_point_percent"],
+                   mean=metrics["mean_distance"], max=metrics["max_distance"], faces=metrics["faces"],
+                   non_manifold=metrics["non_manifold_edges"], border=metrics["border_edges"], cpu=cpu, peak=peak)
     record.write_text(json.dumps(figures, indent=1))
     return figures
 
 
 def cells(f, geometry_only):
     g = geometry_only or f
-    excess = f"{f['wrong'] - f['floor']:+.2f}" if f["floor"] is not None else "-"
-    return (f["case"], f"{f['input_faces']} / {f['points']}", f["repaired"], f["method"], f["faces"],
-            f"{f['wrong']:.3f}", "-" if f["floor"] is None else f"{f['floor']:.3f}", excess,
+    return (f["case"], f"{f['input_faces']} / {f['points']}", f["repaired"], f["method"], f["band"], f["faces"],
+            f"{f['wrong']:.3f} ({f['on']:.2f} / {f['off']:.2f})", f"{f['floor']:.3f}", f"{f['wrong'] - f['floor']:+.2f}",
             f"{f['mean']:.4f} ({f['mean'] / g['mean']:.2f}x)", f"{f['max']:.3f}",
             f"{f['non_manifold']} / {f['border']}", f"{f['cpu']:.1f} ({f['cpu'] / g['cpu']:.1f}x)", f"{f['peak']:.0f}")
 
@@ -188,7 +177,8 @@ def main():
 
     args.work.mkdir(parents=True, exist_ok=True)
     chosen = args.cases.split(",")
-    table = Table("case", "input faces / scored points", "repaired", "method", "faces", "wrong %", "floor %",
+    table = Table("case", "input faces / scored points", "repaired", "method", "points left out (band)", "faces",
+                  "wrong % (on / off the surface)", "floor %",
                   "excess over floor (pp)", "mean dist (vs geometry-only)", "max dist", "non-manifold / border edges",
                   "CPU s (vs geometry-only)", "peak MiB")
     for case in (c for c in CASES if c.name in chosen):
@@ -199,7 +189,9 @@ def main():
             table.add(*cells(figures, geometry_only))
     write_table(args.out, "real", "Real data", " on `../shared/datasets/real/` (see the module's docstring for the "
                 "cases), one thread. Wrong points and their excess over the floor in percentage points of the "
-                "scored cloud; distances in the data's units (metres); x: the ratio to geometry-only's.", table)
+                "scored cloud, and among its points on and off the original surface (within 0.3 of it, or "
+                "beyond); points left out: beyond the run's surface band; distances in the data's units "
+                "(metres); x: the ratio to geometry-only's.", table)
 
 
 if __name__ == "__main__":

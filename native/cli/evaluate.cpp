@@ -36,6 +36,9 @@ void add_evaluate_options(CLI::App& app, EvaluateArgs& a) {
       ->group(group);
   app.add_option("--seed", a.metrics.seed, "seed of the surface sampling [1]")
       ->option_text("S")->check(kNonNegative)->group(group);
+  app.add_option("--on-surface", a.metrics.on_surface,
+                 "points within this distance of ORIGINAL are on its surface, the others off it [0.3]")
+      ->option_text("D")->check(CLI::NonNegativeNumber)->group(group);
   app.add_option("--unknown-label", a.metrics.unknown_label, "label of unknown faces, wrong for their points [-1]")
       ->option_text("N")->group(group);
 }
@@ -45,8 +48,9 @@ const char* const kEvaluateUsage =
     "\n"
     "The paper's metrics (section 7) of the structured mesh RESULT against the mesh ORIGINAL and the\n"
     "labeled POINTS: distances both ways (original vertices to RESULT, RESULT surface samples to\n"
-    "ORIGINAL), wrong points (points whose nearest RESULT face has another label), contour length,\n"
-    "and sanity counts. RESULT needs face labels (PLY face property 'label').\n";
+    "ORIGINAL), wrong points (points whose nearest RESULT face has another label; all, on and off\n"
+    "the surface of ORIGINAL, and the floor: ORIGINAL labeled by its points' majority), contour\n"
+    "length, and sanity counts. RESULT needs face labels (PLY face property 'label').\n";
 
 }  // namespace
 

@@ -168,6 +168,9 @@ void print_summary(const sc::Mesh& input, const sc::Result& result, const std::s
                 s.seconds_association, s.seconds_division, s.seconds_collapse, s.seconds_labeling, seconds);
   std::cout << "input:     " << input.faces.size() << " faces, " << sc::count_edges(input) << " edges\n";
   if (!s.repaired.empty()) std::cout << "repaired:  " << s.repaired << "\n";
+  if (std::isfinite(s.surface_band))
+    std::cout << "band:      " << s.points_off_surface << " points beyond " << s.surface_band
+              << " of the input surface left out\n";
   std::cout << "support:   " << s.unsupported_labels << " point labels outvoted by their neighbours\n"
             << "cloud:     " << s.cloud_offset << " median distance to the surface"
             << (s.surface_distances ? ": Cg from the points' feet on it\n" : "\n")

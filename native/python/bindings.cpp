@@ -140,6 +140,8 @@ py::dict stats_dict(const RunStats& s) {
   d["input_faces"] = s.input_faces;
   d["repaired"] = s.repaired;
   d["unsupported_labels"] = s.unsupported_labels;
+  d["surface_band"] = s.surface_band;
+  d["points_off_surface"] = s.points_off_surface;
   d["cloud_offset"] = s.cloud_offset;
   d["surface_distances"] = s.surface_distances;
   d["faces_after_division"] = s.faces_after_division;
@@ -216,20 +218,20 @@ void bind_analysis(py::module_& m) {
       "evaluate",
       [](const Array<double>& original_vertices, const Array<int>& original_faces, const Array<double>& points,
          const Array<int>& labels, const Array<double>& result_vertices, const Array<int>& result_faces,
-         const Array<int>& result_face_labels, std::size_t samples, unsigned seed, int unknown) {
+         const Array<int>& result_face_labels, std::size_t samples, unsigned seed, int unknown, double on_surface) {
         const Mesh original = make_mesh(original_vertices, original_faces);
         const PointCloud cloud = make_cloud(points, labels);
         const Mesh result = make_mesh(result_vertices, result_faces, result_face_labels);
         Metrics metrics;
         {
           py::gil_scoped_release release;
-          metrics = evaluate(original, cloud, result, {samples, seed, unknown});
+          metrics = evaluate(original, cloud, result, {samples, seed, unknown, on_surface});
         }
         return metrics_dict(metrics);
       },
       py::arg("original_vertices"), py::arg("original_faces"), py::arg("points"), py::arg("labels"),
       py::arg("result_vertices"), py::arg("result_faces"), py::arg("result_face_labels"), py::arg("samples"),
-      py::arg("seed"), py::arg("unknown"));
+      py::arg("seed"), py::arg("unknown"), py::arg("on_surface"));
 
   m.def(
       "check_overlap",

@@ -13,6 +13,7 @@
 #include "mesh/adjacency.hpp"
 #include "mesh/association.hpp"
 #include "semcollapse/errors.hpp"
+#include "semcollapse/pipeline.hpp"
 #include "mesh/geometry.hpp"
 
 namespace semcollapse {
@@ -71,6 +72,35 @@ std::pair<double, double> distance_to(const TriangleIndex& surface, const std::v
   return {sum / distance.size(), max};
 }
 
+/// A point is wrong when its face is unknown or of another label.
+bool wrong(int face_label, int point_label, int unknown) { return face_label == unknown || face_label != point_label; }
+
+double percent(std::size_t part, std::size_t whole) { return whole ? 100.0 * part / whole : 0; }
+
+/// The wrong points against the result (all, on and off the original surface) and against the floor.
+void score_points(const Mesh& original, const TriangleIndex& original_surface, const PointCloud& cloud,
+                  const Mesh& result, const TriangleIndex& result_surface, const MetricsOptions& options,
+                  Metrics& m) {
+  const std::vector<int> result_face = associate(result_surface, cloud.points);
+  std::vector<Vec3> feet;
+  const std::vector<int> original_face = associate(original_surface, cloud.points, 0, &feet);
+  const std::vector<int> floor_labels = label_faces(original, cloud, {Occupancy::Auto, 0.1, options.unknown_label});
+  std::size_t all = 0, floor = 0, on = 0, off = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const bool result_wrong = wrong(result.face_labels[result_face[i]], cloud.labels[i], options.unknown_label);
+    all += result_wrong;
+    floor += wrong(floor_labels[original_face[i]], cloud.labels[i], options.unknown_label);
+    const bool off_surface = (feet[i] - cloud.points[i]).norm() > options.on_surface;
+    m.off_surface_points += off_surface;
+    (off_surface ? off : on) += result_wrong;
+  }
+  const std::size_t n = cloud.points.size();
+  m.wrong_point_percent = percent(all, n);
+  m.floor_wrong_point_percent = percent(floor, n);
+  m.on_surface_wrong_point_percent = percent(on, n - m.off_surface_points);
+  m.off_surface_wrong_point_percent = percent(off, m.off_surface_points);
+}
+
 }  // namespace
 
 const std::vector<MetricInfo>& metric_table() {
@@ -107,13 +137,8 @@ Metrics evaluate(const Mesh& original, const PointCloud& cloud, const Mesh& resu
   m.mean_distance = 0.5 * (m.mean_original_to_result + m.mean_result_to_original);
   m.max_distance = std::max(m.max_original_to_result, m.max_result_to_original);
 
-  const std::vector<int> point_face = associate(result_surface, cloud.points);
-  std::size_t wrong = 0;
-  for (std::size_t i = 0; i < point_face.size(); ++i) {
-    const int label = result.face_labels[point_face[i]];
-    if (label == options.unknown_label || label != cloud.labels[i]) ++wrong;
-  }
-  m.wrong_point_percent = 100.0 * wrong / cloud.points.size();
+  if (!(options.on_surface >= 0)) throw InputError("on_surface must be a distance >= 0");
+  score_points(original, original_surface, cloud, result, result_surface, options, m);
 
   const std::vector<MeshEdge> edges = edge_faces(result.faces);
   for (const MeshEdge& edge : edges) {

@@ -14,6 +14,7 @@
 #include "division/division.hpp"
 #include "cloud/edge_points.hpp"
 #include "cloud/label_support.hpp"
+#include "cloud/surface_band.hpp"
 #include "semcollapse/errors.hpp"
 #include "labels/final_labels.hpp"
 #include "mesh/trimesh.hpp"
@@ -75,6 +76,23 @@ PointCloud local_cloud(const PointCloud& cloud, const Vec3& origin, const Params
   }
   if (local.points.empty()) throw InputError("point_fraction leaves no point");
   return local;
+}
+
+/// The points within Params::surface_band of the input surface (cloud/surface_band.hpp).
+PointCloud near_surface(const Mesh& mesh, PointCloud points, const Params& params, RunStats& stats) {
+  const SurfaceBand band = surface_band(mesh, points.points, params.surface_band, params.threads);
+  stats.surface_band = band.band;
+  stats.points_off_surface = band.outside;
+  if (band.outside == 0) return points;
+  PointCloud near;
+  for (std::size_t i = 0; i < points.points.size(); ++i)
+    if (band.inside[i]) {
+      near.points.push_back(points.points[i]);
+      near.labels.push_back(points.labels[i]);
+      if (!points.instances.empty()) near.instances.push_back(points.instances[i]);
+    }
+  if (near.points.empty()) throw InputError("no point lies within the surface band");
+  return near;
 }
 
 /// One flag per TriMesh vertex: locked by the caller's mask or, with lock_border, on the border.
@@ -217,8 +235,9 @@ Result simplify_sheets(const Mesh& input, const PointCloud& cloud, const Params&
   mesh.vertices = input.vertices;
   mesh.faces = input.faces;
   translate(mesh.vertices, -origin);
-  const PointCloud points = local_cloud(cloud, origin, params);
-  check_overlap(mesh, points.points);
+  PointCloud local = local_cloud(cloud, origin, params);
+  check_overlap(mesh, local.points);
+  const PointCloud points = near_surface(mesh, std::move(local), params, stats);
   std::vector<int> input_vertex;
   TriMesh tri = to_trimesh(mesh, &input_vertex);  // face i of `mesh` is face handle i of `tri`
   const std::vector<char> locks = vertex_locks(tri, input_vertex, locked, params.lock_border);

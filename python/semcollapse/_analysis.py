@@ -29,6 +29,13 @@ class Metrics(Record):
     max_result_to_original: float
     wrong_point_percent: float
     """Share (%) of points whose nearest result face has another label."""
+    floor_wrong_point_percent: float
+    """Wrong points of the original mesh labeled by its points' majority: what no simplification avoids."""
+    on_surface_wrong_point_percent: float
+    """Wrong points among those within on_surface of the original surface."""
+    off_surface_wrong_point_percent: float
+    """Wrong points among those farther from it."""
+    off_surface_points: int
     contour_length: float
     """Total length of interior edges between faces of different labels."""
     vertices: int
@@ -70,12 +77,14 @@ def label_faces(vertices: Any, faces: Any, points: Any, labels: Any, *, occupanc
 
 def evaluate(original_vertices: Any, original_faces: Any, points: Any, labels: Any, result_vertices: Any,
              result_faces: Any, result_face_labels: Any, *, samples: int = 0, seed: int = 1,
-             unknown: int = -1) -> Metrics:
+             unknown: int = -1, on_surface: float = 0.3) -> Metrics:
     """Compares a simplified labeled mesh with the original mesh and the labeled points.
 
     All coordinates share one frame. samples is the number of area-uniform samples
     of the result surface (0: as many as original vertices), drawn with seed; faces
-    labeled ``unknown`` count as wrong for their points.
+    labeled ``unknown`` count as wrong for their points. The floor is the original mesh
+    labeled by its points' majority (label_faces); points within on_surface of the
+    original surface are on it, the others off it (each group's wrong points apart).
     """
     original_vertices = _arrays.coordinates("original_vertices", original_vertices)
     original_faces = _arrays.faces("original_faces", original_faces, len(original_vertices))
@@ -87,8 +96,9 @@ def evaluate(original_vertices: Any, original_faces: Any, points: Any, labels: A
     samples = _arrays.integer("samples", samples, 0)
     seed = _arrays.integer("seed", seed, 0, 2**32 - 1)
     unknown = _arrays.integer("unknown", unknown, -2**31)
+    on_surface = _arrays.real("on_surface", on_surface)
     return Metrics(**_core.evaluate(original_vertices, original_faces, points, labels, result_vertices,
-                                    result_faces, result_face_labels, samples, seed, unknown))
+                                    result_faces, result_face_labels, samples, seed, unknown, on_surface))
 
 
 def check_overlap(vertices: Any, faces: Any, points: Any) -> None:

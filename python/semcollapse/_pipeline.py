@@ -82,6 +82,10 @@ class RunStats(Record):
     """What the repair did (Params.repair) as one line, e.g. "merged 12 duplicate faces"; "" when nothing needed it."""
     unsupported_labels: int
     """Points whose label too few of their neighbours share: the mesh follows their neighbours' (label_support)."""
+    surface_band: float
+    """The band around the input surface the points had to lie in (Params.surface_band; inf: every point)."""
+    points_off_surface: int
+    """Points beyond the band, left out of the run (they are still scored by evaluate)."""
     cloud_offset: float
     """Median distance of the points to the input surface (0 when not measured)."""
     surface_distances: bool

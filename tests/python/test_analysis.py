@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import semcollapse as sc
+from scenes import make_plane
 
 # The unit square as two faces: A below the diagonal (y < x), B above it.
 SQUARE = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=float)
@@ -103,3 +104,31 @@ def test_evaluate_samples_and_seed_change_only_the_sampled_direction():
     assert run[0] == run[1]
     assert run[0].mean_result_to_original != run[2].mean_result_to_original
     assert run[0].mean_original_to_result == run[2].mean_original_to_result
+
+
+def test_evaluate_reports_the_floor_and_the_points_on_and_off_the_surface():
+    cells = 8
+    plane = make_plane(cells=cells, samples=32)
+    labels = np.random.default_rng(2).integers(1, 4, len(plane.points)).astype(np.int32)
+    # Brute force: each point's face from its cell, the upper-left triangle where y > x in it.
+    fx, fy = plane.points[:, 0] * cells, plane.points[:, 1] * cells
+    cell = np.floor(fy).astype(int) * cells + np.floor(fx).astype(int)
+    face = cell + cells * cells * ((fy % 1) > (fx % 1))
+    counts = np.zeros((len(plane.faces), 4), int)
+    np.add.at(counts, (face, labels), 1)
+    majority = counts.argmax(axis=1).astype(np.int32)  # ties: the smallest label
+    floor = 100 * np.mean(labels != majority[face])
+    # Points half a unit above the plane: off the surface for on_surface = 0.3.
+    above = plane.points[::5] + [0, 0, 0.5]
+    points = np.vstack([plane.points, above])
+    all_labels = np.concatenate([labels, labels[::5]])
+    metrics = sc.evaluate(plane.vertices, plane.faces, plane.points, labels, plane.vertices, plane.faces, majority)
+    assert metrics.floor_wrong_point_percent == pytest.approx(floor) and floor > 20
+    assert metrics.wrong_point_percent == pytest.approx(floor)  # the floor mesh scores its own floor
+    assert metrics.off_surface_points == 0 and metrics.off_surface_wrong_point_percent == 0
+    mixed = sc.evaluate(plane.vertices, plane.faces, points, all_labels, plane.vertices, plane.faces, majority)
+    assert mixed.off_surface_points == len(above)
+    assert mixed.on_surface_wrong_point_percent == pytest.approx(floor)
+    close = sc.evaluate(plane.vertices, plane.faces, points, all_labels, plane.vertices, plane.faces, majority,
+                        on_surface=0.6)
+    assert close.off_surface_points == 0

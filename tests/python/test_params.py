@@ -58,6 +58,7 @@ def test_bad_boundaries_is_value_error():
 @pytest.mark.parametrize("name, value, message", [
     ("lambda1", -1.0, "lambda1"),
     ("point_fraction", 0.0, "point_fraction"),
+    ("surface_band", -1.0, "surface_band"),
     ("max_fold_angle", 200.0, "max_fold_angle"),
 ])
 def test_out_of_range_value_is_value_error_at_validate(name, value, message):

@@ -40,7 +40,7 @@ def test_result_and_stats(plane):
     assert stats.faces_after_division >= 512 + stats.faces_divided  # a split adds at least one face
     assert stats.collapses > 0 and stats.stop_reason == "target edges"
     assert set(stats.as_dict()) == {
-        "input_faces", "repaired", "unsupported_labels", "cloud_offset", "surface_distances", "faces_after_division", "faces_divided", "mixed_faces_left", "collapses", "svm_fits",
+        "input_faces", "repaired", "unsupported_labels", "surface_band", "points_off_surface", "cloud_offset", "surface_distances", "faces_after_division", "faces_divided", "mixed_faces_left", "collapses", "svm_fits",
         "direct_searches", "largest_star_points", "thinned_stars",
         "seconds_association", "seconds_division", "seconds_collapse", "seconds_labeling", "stop_reason"}
     assert all(stats.as_dict()[f"seconds_{phase}"] >= 0 for phase in ("association", "division", "collapse", "labeling"))

@@ -32,6 +32,9 @@ struct MetricsOptions {
   std::size_t samples = 0;  ///< result-surface samples, at most max_samples; 0: as many as original vertices
   unsigned seed = 1;
   int unknown_label = -1;   ///< faces with this label count as wrong for their points
+  /// Points within this distance of the original surface are on it (the on/off-surface figures):
+  /// in the data's units, 0.3 m for airborne LiDAR in metres. Fixed, never a run's own band.
+  double on_surface = 0.3;
 };
 
 /// `result.face_labels` must be set. Coordinates of all three inputs share one frame.

@@ -15,6 +15,8 @@ struct RunStats {
   std::size_t input_faces = 0;
   std::string repaired;  ///< what the repair did (params.repair), as one line; empty: nothing to repair
   std::size_t unsupported_labels = 0;  ///< points whose label their neighbours outvote (params.label_support)
+  double surface_band = 0;             ///< the band of params.surface_band used (inf: every point)
+  std::size_t points_off_surface = 0;  ///< points beyond it, left out of the run
   double cloud_offset = 0;             ///< median distance of the points to the input surface (0: not measured)
   bool surface_distances = false;      ///< C_g measured from the points' feet on the surface (params.surface_distances)
   std::size_t faces_after_division = 0;

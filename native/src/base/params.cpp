@@ -93,6 +93,7 @@ void Params::validate() const {
   require(division_angle >= 0 && division_angle < 90, "division_angle must be in [0, 90) degrees");
   require(max_division_rounds >= 0, "max_division_rounds must be >= 0");
   require(point_fraction > 0 && point_fraction <= 1, "point_fraction must be in (0, 1]");
+  require(surface_band >= 0, "surface_band must be >= 0 (0: derived from the cloud, inf: off)");
   require(min_occupancy >= 0 && min_occupancy <= 1, "min_occupancy must be in [0, 1]");
   require(target_ratio >= 0 && target_ratio <= 1, "target_ratio must be in (0, 1] (0: not used)");
   require(!std::isnan(max_cost), "max_cost must not be NaN");
@@ -118,6 +119,7 @@ Params preset(const std::string& name) {
     p.alpha = p.beta = p.gamma = 0;
     p.delta = 1;
     p.initial_division = false;
+    p.surface_band = INFINITY;  // every point votes for the final labels, as the paper's geometry-only
     return p;
   }
   if (name == "without_segmentation_placement") {  // Table 1: lambda6 = lambda7 = 0
