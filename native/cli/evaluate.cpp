@@ -27,8 +27,7 @@ struct EvaluateArgs {
 void add_evaluate_options(CLI::App& app, EvaluateArgs& a) {
   const char* group = "Options";
   app.add_flag("--json", a.json, "print one JSON object (keys: the metric names) instead of a table")->group(group);
-  app.add_option("--label-property", a.read.label_property, "point property holding the labels (default: auto-detect)")
-      ->option_text("NAME")->group(group);
+  add_point_options(app, a.read, group);
   app.add_option("--samples", a.metrics.samples,
                  "samples of the result surface, at most " + std::to_string(sc::MetricsOptions::max_samples) +
                      ", 0: as many as original vertices [0]")

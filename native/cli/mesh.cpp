@@ -44,8 +44,7 @@ void add_mesh_options(CLI::App& app, MeshArgs& a) {
       ->option_text("CELLS")->check(CLI::PositiveNumber)->group(group);
   app.add_option("--exclude", a.exclude, "labels whose points never build the surface, or 'none' [7,18: ASPRS noise]")
       ->option_text("L1,L2")->group(group);
-  app.add_option("--label-property", a.read.label_property, "point property holding the labels (default: auto-detect)")
-      ->option_text("NAME")->group(group);
+  add_point_options(app, a.read, group);
   app.add_flag("--quiet", a.quiet, "no summary, errors only")->group(group);
 }
 

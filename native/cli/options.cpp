@@ -124,4 +124,14 @@ void add_param_option(CLI::App& app, const sc::ParamInfo& info, Overrides& overr
       info.member);
 }
 
+void add_point_options(CLI::App& app, sc::PointReadOptions& read, const std::string& group) {
+  app.add_option("--label-property", read.label_property, "point property holding the labels (default: auto-detect)")
+      ->option_text("NAME")->group(group);
+  app.add_option_function<std::string>(
+         "--class-map",
+         [&read](const std::string& text) { read.class_map = from_command_line([&] { return sc::parse_class_map(text); }); },
+         "classes merged as the points are read, A,B,...=C joined by ';' (ASPRS vegetation: 3,4,5=4)")
+      ->option_text("MAP")->group(group);
+}
+
 }  // namespace semcollapse_cli

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "semcollapse/errors.hpp"
+#include "semcollapse/io.hpp"
 #include "semcollapse/params.hpp"
 
 namespace semcollapse_cli {
@@ -60,5 +61,8 @@ using Overrides = std::vector<std::function<void(sc::Params&)>>;
 /// The command-line option of one params.def row. Explicit options are kept as
 /// overrides, applied over the preset wherever --preset appears.
 void add_param_option(CLI::App& app, const sc::ParamInfo& info, Overrides& overrides);
+
+/// --label-property and --class-map, the options every command reading points takes, in `group`.
+void add_point_options(CLI::App& app, sc::PointReadOptions& read, const std::string& group);
 
 }  // namespace semcollapse_cli

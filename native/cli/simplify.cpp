@@ -56,6 +56,7 @@ struct Inputs {
   sc::Mesh mesh;
   sc::PointCloud cloud;
   sc::ClassTable classes;  ///< the class table, with the mesh's class names it lacked
+  sc::ClassMap class_map;  ///< --class-map, for the mesh's face labels as for the points'
 };
 
 /// The mesh of `path`, its material or class names mapped through `classes`; a name the table
@@ -63,6 +64,7 @@ struct Inputs {
 sc::Mesh read_labeled_mesh(const std::string& path, Inputs& in, bool verbose) {
   sc::MeshReadReport report;
   sc::Mesh mesh = sc::read_mesh(path, {in.classes}, &report);
+  sc::map_classes(in.class_map, mesh.face_labels);
   in.classes = report.classes;
   if (verbose)
     for (const auto& [name, id] : report.added_classes)
@@ -74,6 +76,7 @@ Inputs read_inputs(const SimplifyArgs& args, const sc::ClassTable& classes, bool
   const std::vector<std::string>& files = args.files;
   Inputs in;
   in.classes = classes;
+  in.class_map = args.read.class_map;
   if (files.size() == 2) {
     in.mesh = read_labeled_mesh(files[0], in, verbose);
     g_progress.check();
@@ -110,8 +113,7 @@ std::string preset_list() {
 void add_other_options(CLI::App& app, sc::ParamGroup group, SimplifyArgs& a) {
   const std::string title = sc::group_title(group);
   if (group == sc::ParamGroup::PointCloud) {
-    app.add_option("--label-property", a.read.label_property, "point property holding the labels (default: auto-detect)")
-        ->option_text("NAME")->group(title);
+    add_point_options(app, a.read, title);
     app.add_option("--instance-property", a.read.instance_property,
                    "point property holding the instance ids (default: auto-detect)")
         ->option_text("NAME")->group(title);

@@ -265,11 +265,13 @@ void bind_io(py::module_& m) {
 
   m.def(
       "read_points",
-      [](const std::string& path, const std::string& label_property, const std::string& instance_property) {
+      [](const std::string& path, const std::string& label_property, const std::string& instance_property,
+         const std::string& class_map) {
+        const PointReadOptions options{label_property, instance_property, parse_class_map(class_map)};
         PointCloud cloud;
         {
           py::gil_scoped_release release;
-          cloud = read_points(path, {label_property, instance_property});
+          cloud = read_points(path, options);
         }
         py::dict d;
         d["points"] = from_points(cloud.points);
@@ -280,7 +282,7 @@ void bind_io(py::module_& m) {
         d["withheld"] = cloud.withheld;
         return d;
       },
-      py::arg("path"), py::arg("label_property"), py::arg("instance_property"));
+      py::arg("path"), py::arg("label_property"), py::arg("instance_property"), py::arg("class_map"));
 
   m.def(
       "write_mesh",

@@ -106,17 +106,18 @@ def read_mesh(path: PathLike, classes: ClassTable | None = None) -> Mesh:
 
 
 def read_points(path: PathLike, label_property: str | None = None,
-                instance_property: str | None = None) -> PointCloud:
+                instance_property: str | None = None, class_map: str | None = None) -> PointCloud:
     """Reads a labeled point cloud from PLY, LAS 1.0-1.4 or LAZ (COPC too), recognised by content.
 
     All through the native readers the command line uses (LAZ decompressed by the
     LASzip code built into them). LAS and LAZ hold labels in ``classification`` and
     no instances.
     label_property / instance_property name the properties to use; None picks a
-    common name (instances are then optional). FileNotFoundError for a missing
-    file, ValueError for a bad one.
+    common name (instances are then optional). class_map merges classes as the labels
+    are read: "A,B,...=C", several joined by ';' ("3,4,5=4": ASPRS low, medium and high
+    vegetation as one). FileNotFoundError for a missing file, ValueError for a bad one.
     """
-    cloud = _core.read_points(_existing(path), label_property or "", instance_property or "")
+    cloud = _core.read_points(_existing(path), label_property or "", instance_property or "", class_map or "")
     cloud["instance_property"] = cloud["instance_property"] or None
     return PointCloud(**cloud)
 

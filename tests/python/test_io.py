@@ -209,3 +209,12 @@ def test_class_table_load_takes_a_name_or_a_json_file(tmp_path):
     assert names == ["asprs", "sum", "generic"]
     with pytest.raises(ValueError, match="unknown class table"):
         sc.ClassTable.load("roofs")
+
+
+def test_read_points_merges_classes_with_a_class_map(tmp_path):
+    path = tmp_path / "points.ply"
+    sc.write_points(path, np.zeros((4, 3)) + [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], [3, 4, 5, 6])
+    assert sc.read_points(path, class_map="3,4,5=4").labels.tolist() == [4, 4, 4, 6]
+    assert sc.read_points(path).labels.tolist() == [3, 4, 5, 6]
+    with pytest.raises(ValueError, match="class map"):
+        sc.read_points(path, class_map="3=")

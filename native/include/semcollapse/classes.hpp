@@ -51,6 +51,16 @@ class ClassTable {
   std::map<int, ClassInfo> classes_;
 };
 
+/// Classes merged for a run: each label the map holds becomes its value. The usual one for the
+/// surface meshes of ASPRS clouds is "3,4,5=4": low, medium and high vegetation, stacked on one
+/// tree, as one vegetation class a surface can show.
+using ClassMap = std::map<int, int>;
+/// "A,B,...=C", several joined by ';' ("3,4,5=4;17=6"); "" is no merge. InputError for anything
+/// else, or a label merged into two classes.
+ClassMap parse_class_map(const std::string& text);
+/// Each label `map` holds replaced by its value.
+void map_classes(const ClassMap& map, std::vector<int>& labels);
+
 /// A table ClassTable::named knows: its name, a title and a line saying what it holds.
 struct StandardClassTable {
   std::string name, title, description;

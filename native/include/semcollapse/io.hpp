@@ -15,6 +15,7 @@ namespace semcollapse {
 struct PointReadOptions {
   std::string label_property;     ///< empty: auto-detect a common name
   std::string instance_property;  ///< empty: auto-detect, none when nothing matches
+  ClassMap class_map;             ///< classes merged as the labels are read (parse_class_map)
 };
 
 /// The point properties read as labels (and as instances) when none is named, by priority,

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <sstream>
 #include <string_view>
 
 #include "semcollapse/errors.hpp"
@@ -109,6 +110,50 @@ ClassTable ClassTable::named(const std::string& name) {
   if (name == "sum") return sum();
   if (name == "generic") return ClassTable();
   throw InputError("unknown class table '" + name + "' (expected asprs, sum, generic or a .json file)");
+}
+
+namespace {
+
+/// The integer `text` is, all of it; InputError naming `map` otherwise.
+int class_label(const std::string& text, const std::string& map) {
+  std::size_t used = 0;
+  int label = 0;
+  try {
+    label = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw InputError("class map '" + map + "': '" + text + "' is not a label (expected A,B,...=C, several joined by ';')");
+  return label;
+}
+
+}  // namespace
+
+ClassMap parse_class_map(const std::string& text) {
+  ClassMap map;
+  std::stringstream merges(text);
+  for (std::string merge; std::getline(merges, merge, ';');) {
+    const std::size_t equals = merge.find('=');
+    if (equals == std::string::npos)
+      throw InputError("class map '" + text + "': '" + merge + "' has no '=' (expected A,B,...=C)");
+    const int into = class_label(merge.substr(equals + 1), text);
+    std::stringstream from(merge.substr(0, equals));
+    for (std::string label; std::getline(from, label, ',');) {
+      const int id = class_label(label, text);
+      if (!map.emplace(id, into).second && map[id] != into)
+        throw InputError("class map '" + text + "': label " + std::to_string(id) + " is merged into two classes");
+    }
+  }
+  return map;
+}
+
+void map_classes(const ClassMap& map, std::vector<int>& labels) {
+  if (map.empty()) return;
+  for (int& label : labels) {
+    const auto it = map.find(label);
+    if (it != map.end()) label = it->second;
+  }
 }
 
 }  // namespace semcollapse

@@ -226,12 +226,22 @@ PointCloud read_points(const std::string& path, const PointReadOptions& options)
   return read_points_bytes(path, load_file(path), options);
 }
 
-PointCloud read_points_bytes(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
+namespace {
+
+PointCloud read_points_as_stored(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
   if (bytes.compare(0, 4, "LASF") == 0)  // LAZ: a LAS file whose point format has a compression bit
     return detail::is_laz(bytes) ? detail::read_laz_points(path, bytes, options)
                                  : detail::read_las_points(path, bytes, options);
   if (has_ply_magic(bytes)) return detail::read_ply_points(path, bytes, options);
   throw InputError(path + ": neither a PLY nor a LAS file");
+}
+
+}  // namespace
+
+PointCloud read_points_bytes(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
+  PointCloud cloud = read_points_as_stored(path, bytes, options);
+  map_classes(options.class_map, cloud.labels);
+  return cloud;
 }
 
 }  // namespace semcollapse

@@ -1,0 +1,44 @@
+"""--class-map: classes merged as the points (and a labeled mesh's faces) are read."""
+
+import json
+
+import numpy as np
+import pytest
+
+from cli_support import assert_error, grid_mesh, read_ply, write_ply
+
+
+@pytest.fixture
+def three_classes(tmp_path):
+    """A 10 m grid and points labeled 3, 4 and 5 (ASPRS low, medium, high vegetation) in thirds, 6 beyond."""
+    vertices, faces = grid_mesh()
+    rng = np.random.default_rng(5)
+    points = np.column_stack([rng.uniform(0, 10, (3000, 2)), np.zeros(3000)])
+    labels = np.select([points[:, 0] < 2, points[:, 0] < 4, points[:, 0] < 6], [3, 4, 5], 6)
+    return (write_ply(tmp_path / "mesh.ply", vertices, faces),
+            write_ply(tmp_path / "points.ply", points, vertex_properties={"label": labels}))
+
+
+def test_merged_classes_are_the_outputs_classes(semcollapse, three_classes, tmp_path):
+    mesh, points = three_classes
+    plain, merged = tmp_path / "plain.ply", tmp_path / "merged.ply"
+    assert semcollapse("simplify", mesh, points, "-o", plain, "--ratio", 0.3, "--quiet").returncode == 0
+    run = semcollapse("simplify", mesh, points, "-o", merged, "--ratio", 0.3, "--class-map", "3,4,5=4")
+    assert run.returncode == 0, run.stderr
+    assert {3, 4, 5} <= set(np.unique(read_ply(plain)["face"]["label"]))
+    assert set(np.unique(read_ply(merged)["face"]["label"])) == {4, 6}
+    # Scored with the same map, the merged run is right but at the one boundary left (x = 6);
+    # without it, every point of classes 3 and 5 is wrong.
+    mapped = semcollapse("evaluate", mesh, points, merged, "--class-map", "3,4,5=4", "--json")
+    unmapped = semcollapse("evaluate", mesh, points, merged, "--json")
+    assert mapped.returncode == unmapped.returncode == 0, mapped.stderr + unmapped.stderr
+    assert json.loads(mapped.stdout)["wrong_point_percent"] < 2 < 30 < json.loads(unmapped.stdout)["wrong_point_percent"]
+
+
+@pytest.mark.parametrize("text, fragment", [("3,4", "has no '='"), ("3,x=4", "'x' is not a label"),
+                                            ("3=4;3=5", "merged into two classes")])
+def test_a_bad_class_map_is_a_usage_error(semcollapse, three_classes, tmp_path, text, fragment):
+    mesh, points = three_classes
+    run = semcollapse("simplify", mesh, points, "-o", tmp_path / "out.ply", "--ratio", 0.3, "--class-map", text)
+    assert_error(run, 2, fragment)
+    assert not (tmp_path / "out.ply").exists()
