@@ -480,6 +480,7 @@ namespace {
 struct LasPoint {
   std::int32_t x, y, z;
   std::uint8_t classification;
+  bool withheld = false;
 };
 
 struct LasSpec {
@@ -527,10 +528,12 @@ std::string las_bytes(const LasSpec& spec, const std::vector<LasPoint>& points) 
     poke(record, 0, p.x);
     poke(record, 4, p.y);
     poke(record, 8, p.z);
+    // Every flag but withheld (a withheld point is not read): synthetic, key-point (and overlap,
+    // scanner channel, scan direction, edge of flight line from format 6 on).
     if (spec.format <= 5) {
-      poke<std::uint8_t>(record, 15, p.classification | 0xE0);  // synthetic, key-point, withheld flags
+      poke<std::uint8_t>(record, 15, p.classification | (p.withheld ? 0xE0 : 0x60));
     } else {
-      poke<std::uint8_t>(record, 15, 0xFF);  // classification flags, scanner channel...
+      poke<std::uint8_t>(record, 15, p.withheld ? 0xFF : 0xFB);
       poke<std::uint8_t>(record, 16, p.classification);
     }
     bytes += record;
@@ -561,6 +564,19 @@ TEST_F(LasRead, EveryPointFormatAndVersion) {
       EXPECT_EQ(cloud.label_property, "classification");
       EXPECT_TRUE(cloud.instances.empty());
     }
+  }
+}
+
+TEST_F(LasRead, WithheldPointsAreLeftOutAndCounted) {
+  for (int format : {1, 6}) {
+    LasSpec spec;
+    spec.minor = 4;
+    spec.format = format;
+    std::vector<LasPoint> points = las_points;
+    points[1].withheld = true;
+    const PointCloud cloud = read_points(write("withheld.las", las_bytes(spec, points)));
+    EXPECT_EQ(cloud.labels, (std::vector<int>{2, 31})) << format;
+    EXPECT_EQ(cloud.withheld, 1u) << format;
   }
 }
 
