@@ -49,8 +49,11 @@ def param_properties():
 
 def _exact(value):
     """Blender stores floats in single precision: give back the shortest decimal that rounds to the
-    stored value, i.e. what was typed or the library default, not its float32 approximation."""
-    return float(str(np.float32(value))) if isinstance(value, float) else value
+    stored value, i.e. what was typed or the library default, not its float32 approximation. It
+    clamps infinity (Params.surface_band's "off") to float32's largest value, which stands for it."""
+    if not isinstance(value, float):
+        return value
+    return math.inf if value >= np.finfo(np.float32).max else float(str(np.float32(value)))
 
 
 def store_params(settings, params):

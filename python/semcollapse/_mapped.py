@@ -50,6 +50,19 @@ class MappedPoints:
     _offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
     _label_mask: int = -1
     """LAS formats 0-5 keep flags in the top 3 bits of the classification byte."""
+    _flags: npt.NDArray[np.integer] | None = None
+    _withheld_bit: int = 0
+    """LAS: the byte holding the withheld flag, and its bit."""
+
+    def withheld(self, start: int, stop: int) -> npt.NDArray[np.bool_]:
+        """Of points [start, stop): flagged withheld (LAS), which the core's reader leaves out."""
+        if self._flags is None:
+            return np.zeros(stop - start, bool)
+        return (self._flags[start:stop] & self._withheld_bit) != 0
+
+    def kept(self) -> npt.NDArray[np.int64]:
+        """The indices of the points not withheld: the cloud read_points() gives."""
+        return np.flatnonzero(~self.withheld(0, self.count))
 
     def labels(self, index: npt.NDArray[np.integer]) -> npt.NDArray[np.int32]:
         return (self._labels[index].astype(np.int64) & self._label_mask).astype(np.int32)
@@ -223,8 +236,13 @@ def _map_las(path: str) -> MappedPoints:
     if not all(np.isfinite(scale + offset)) or 0 in scale:
         raise _fail(path, "invalid LAS scale or offset")
     class_at = 15 if fmt <= 5 else 16
-    dtype = np.dtype({"names": ["x", "y", "z", "c"], "formats": ["<i4", "<i4", "<i4", "u1"],
-                      "offsets": [0, 4, 8, class_at], "itemsize": record})
+    # The withheld flag: bit 7 of the classification byte (formats 0-5), bit 2 of the flags byte
+    # before the class (6-10); byte 15 either way.
+    dtype = np.dtype({"names": ["x", "y", "z", "f", "c"], "formats": ["<i4", "<i4", "<i4", "u1", "u1"],
+                      "offsets": [0, 4, 8, 15, class_at], "itemsize": record}) if fmt > 5 else \
+        np.dtype({"names": ["x", "y", "z", "c"], "formats": ["<i4", "<i4", "<i4", "u1"],
+                  "offsets": [0, 4, 8, class_at], "itemsize": record})
     records = np.memmap(path, dtype, "r", data, (count,))
     return MappedPoints(count=count, _labels=records["c"], _instances=None, _x=records["x"], _y=records["y"],
-                        _z=records["z"], _scale=scale, _offset=offset, _label_mask=0x1F if fmt <= 5 else 0xFF)
+                        _z=records["z"], _scale=scale, _offset=offset, _label_mask=0x1F if fmt <= 5 else 0xFF,
+                        _flags=records["f" if fmt > 5 else "c"], _withheld_bit=0x80 if fmt <= 5 else 0x04)

@@ -101,7 +101,7 @@ def simplify_tiled(mesh_path: PathLike, points_path: PathLike, out_path: PathLik
 
     evaluation = None
     if metrics:
-        cloud = np.arange(points.count)
+        cloud = points.kept()
         evaluation = evaluate(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int32),
                               points.xyz(cloud), points.labels(cloud), final.vertices, final.faces, final.labels,
                               unknown=run.unknown_label)

@@ -88,15 +88,18 @@ def test_mapped_las_matches_the_core_reader(tmp_path):
     header = b"LASF" + struct.pack("<HH16sBB32s32sHHHIIBHI5I", 0, 0, bytes(16), 1, 2, b"test", b"semcollapse tests",
                                    1, 2024, 227, 227, 0, 0, 20, len(xyz), len(xyz), 0, 0, 0, 0)
     header += struct.pack("<3d3d", scale, scale, scale, *offset) + struct.pack("<6d", *[0.0] * 6)
-    # Class byte with a flag in its top bits: both readers keep the low 5 bits.
-    records = b"".join(struct.pack("<iiiHBBbBH", *np.round((p - offset) / scale).astype(int), 0, 1, int(c) | 0x80,
-                                   0, 0, 0) for p, c in zip(xyz, classes))
+    # Class byte with flags in its top bits: both readers keep the low 5 bits, and leave out the
+    # points flagged withheld (0x80).
+    withheld = np.arange(200) % 4 == 0
+    records = b"".join(struct.pack("<iiiHBBbBH", *np.round((p - offset) / scale).astype(int), 0, 1,
+                                   int(c) | (0xC0 if w else 0x40), 0, 0, 0) for p, c, w in zip(xyz, classes, withheld))
     path = tmp_path / "cloud.las"
     path.write_bytes(header + records)
     mapped, core = map_points(str(path)), sc.read_points(path)
-    every = np.arange(mapped.count)
-    assert np.array_equal(mapped.xyz(every), core.points)
-    assert np.array_equal(mapped.labels(every), classes) and np.array_equal(core.labels, classes)
+    kept = mapped.kept()
+    assert np.array_equal(kept, np.flatnonzero(~withheld)) and core.withheld == 50
+    assert np.array_equal(mapped.xyz(kept), core.points)
+    assert np.array_equal(mapped.labels(kept), classes[~withheld]) and np.array_equal(core.labels, classes[~withheld])
 
 
 def test_ascii_ply_is_refused_with_a_clear_message(tmp_path):
