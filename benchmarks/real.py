@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from results_md import Table, evaluate, run_measured, write_table
+from results_md import Table, built_cli, evaluate, run_measured, write_table
 
 ROOT = Path(__file__).resolve().parents[1]
 METHODS = {"geometry-only": ["--preset", "without_point_cloud"], "complete": [], "urban": ["--preset", "urban"]}
@@ -167,9 +167,7 @@ def main():
     parser.add_argument("--fresh", action="store_true", help="run again what --work already holds")
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "results.md")
     args = parser.parse_args()
-    cli = args.build / "bin" / "semcollapse"
-    if not cli.exists():
-        sys.exit(f"real: {cli} not found: run scripts/setup.sh first")
+    cli = built_cli(args.build, "real")
     if not args.data.is_dir():
         sys.exit(f"real: {args.data} not found: the real datasets are not on this machine")
     sys.path.insert(0, str(args.build / "python"))

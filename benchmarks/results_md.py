@@ -13,6 +13,14 @@ from pathlib import Path
 TITLE = "# Results\n"
 
 
+def built_cli(build, benchmark):
+    """The build tree's semcollapse command, or an exit naming `benchmark` when it is not built."""
+    cli = build / "bin" / "semcollapse"
+    if not cli.exists():
+        sys.exit(f"{benchmark}: {cli} not found: run scripts/setup.sh first")
+    return cli
+
+
 def run_measured(command, stdout_path=None):
     """Runs a command; returns (wall seconds, CPU seconds (user + system), peak resident MiB).
     Its output goes to the file stdout_path, if given.

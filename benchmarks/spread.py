@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from results_md import Table, evaluate, run_measured, write_table
+from results_md import Table, built_cli, evaluate, run_measured, write_table
 from table1 import MODELS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -68,9 +68,7 @@ def main():
     parser.add_argument("options", nargs=argparse.REMAINDER, help="after --: options for every simplify")
     args = parser.parse_args()
     options = args.options[1:] if args.options[:1] == ["--"] else args.options
-    cli = args.build / "bin" / "semcollapse"
-    if not cli.exists():
-        sys.exit(f"spread: {cli} not found: run scripts/setup.sh first")
+    cli = built_cli(args.build, "spread")
     if not args.datasets.is_dir():
         sys.exit(f"spread: datasets not found at {args.datasets}")
     if args.rotations < 2:

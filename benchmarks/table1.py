@@ -14,7 +14,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from results_md import Table, evaluate, run_measured, write_table
+from results_md import Table, built_cli, evaluate, run_measured, write_table
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -45,9 +45,7 @@ def main():
     parser.add_argument("--rows", default=",".join(ROWS))
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "results.md")
     args = parser.parse_args()
-    cli = args.build / "bin" / "semcollapse"
-    if not cli.exists():
-        sys.exit(f"table1: {cli} not found: run scripts/setup.sh first")
+    cli = built_cli(args.build, "table1")
     if not args.datasets.is_dir():
         sys.exit(f"table1: datasets not found at {args.datasets}")
 

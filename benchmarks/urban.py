@@ -25,7 +25,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from results_md import evaluate, run_measured, write_section
+from results_md import built_cli, evaluate, run_measured, write_section
 from tiles import edges_of
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -115,9 +115,7 @@ def main():
     parser.add_argument("--fresh", action="store_true", help="run again what --work already holds")
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "results.md")
     args = parser.parse_args()
-    cli = args.build / "bin" / "semcollapse"
-    if not cli.exists():
-        sys.exit(f"urban: {cli} not found: run scripts/setup.sh first")
+    cli = built_cli(args.build, "urban")
     args.work.mkdir(parents=True, exist_ok=True)
 
     lines = ["| city | sampling | flips | method | edges | wrong % (given) | wrong % (noise-free) | unknown faces % | "
