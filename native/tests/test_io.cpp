@@ -577,6 +577,9 @@ TEST_F(LasRead, WithheldPointsAreLeftOutAndCounted) {
     const PointCloud cloud = read_points(write("withheld.las", las_bytes(spec, points)));
     EXPECT_EQ(cloud.labels, (std::vector<int>{2, 31})) << format;
     EXPECT_EQ(cloud.withheld, 1u) << format;
+    for (LasPoint& p : points) p.withheld = true;
+    const std::string all = write("all_withheld.las", las_bytes(spec, points));
+    expect_input_error([&] { read_points(all); }, all, "all 3 points are flagged withheld");
   }
 }
 

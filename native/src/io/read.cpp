@@ -240,6 +240,9 @@ PointCloud read_points_as_stored(const std::string& path, const std::string& byt
 
 PointCloud read_points_bytes(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
   PointCloud cloud = read_points_as_stored(path, bytes, options);
+  if (cloud.points.empty() && cloud.withheld > 0)
+    throw InputError(path + ": all " + std::to_string(cloud.withheld) +
+                     " points are flagged withheld (the LAS specification's deleted points)");
   map_classes(options.class_map, cloud.labels);
   return cloud;
 }
