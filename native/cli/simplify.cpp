@@ -56,15 +56,15 @@ struct Inputs {
   sc::Mesh mesh;
   sc::PointCloud cloud;
   sc::ClassTable classes;  ///< the class table, with the mesh's class names it lacked
-  sc::ClassMap class_map;  ///< --class-map, for the mesh's face labels as for the points'
 };
 
 /// The mesh of `path`, its material or class names mapped through `classes`; a name the table
-/// lacks gets a class of its own, said on stdout (never renamed silently).
-sc::Mesh read_labeled_mesh(const std::string& path, Inputs& in, bool verbose) {
+/// lacks gets a class of its own, said on stdout (never renamed silently). Its face labels are
+/// merged by `class_map` as the points' are.
+sc::Mesh read_labeled_mesh(const std::string& path, Inputs& in, const sc::ClassMap& class_map, bool verbose) {
   sc::MeshReadReport report;
   sc::Mesh mesh = sc::read_mesh(path, {in.classes}, &report);
-  sc::map_classes(in.class_map, mesh.face_labels);
+  sc::map_classes(class_map, mesh.face_labels);
   in.classes = report.classes;
   if (verbose)
     for (const auto& [name, id] : report.added_classes)
@@ -76,9 +76,8 @@ Inputs read_inputs(const SimplifyArgs& args, const sc::ClassTable& classes, bool
   const std::vector<std::string>& files = args.files;
   Inputs in;
   in.classes = classes;
-  in.class_map = args.read.class_map;
   if (files.size() == 2) {
-    in.mesh = read_labeled_mesh(files[0], in, verbose);
+    in.mesh = read_labeled_mesh(files[0], in, args.read.class_map, verbose);
     g_progress.check();
     in.cloud = read_labeled_points(files[1], args.read, verbose);
   } else if (args.mesh_from_points > 0) {
@@ -88,7 +87,7 @@ Inputs read_inputs(const SimplifyArgs& args, const sc::ClassTable& classes, bool
     in.mesh = sc::mesh_from_points(in.cloud, tin);
     if (verbose) std::cout << "mesh:      " << in.mesh.faces.size() << " faces from the points (cells of " << tin.cell << ")\n";
   } else {
-    in.mesh = read_labeled_mesh(files[0], in, verbose);
+    in.mesh = read_labeled_mesh(files[0], in, args.read.class_map, verbose);
     if (in.mesh.face_labels.empty() && in.mesh.face_instances.empty())
       throw sc::InputError(files[0] + ": the mesh's faces carry no labels or instances: give POINTS, or a mesh "
                            "with face labels");

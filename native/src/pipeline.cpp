@@ -63,18 +63,29 @@ std::vector<int> boundary_values(const std::vector<int>& labels, const std::vect
   return values;
 }
 
+/// The points (with their labels and instances) that `keep` flags.
+PointCloud subset(const PointCloud& cloud, const std::vector<char>& keep) {
+  PointCloud kept;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i)
+    if (keep[i]) {
+      kept.points.push_back(cloud.points[i]);
+      kept.labels.push_back(cloud.labels[i]);
+      if (!cloud.instances.empty()) kept.instances.push_back(cloud.instances[i]);
+    }
+  return kept;
+}
+
 /// The cloud in the local frame, subsampled to params.point_fraction.
 PointCloud local_cloud(const PointCloud& cloud, const Vec3& origin, const Params& params) {
-  PointCloud local;
-  std::mt19937 random(params.seed);
-  std::bernoulli_distribution keep(params.point_fraction);
-  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    if (params.point_fraction < 1 && !keep(random)) continue;
-    local.points.push_back(cloud.points[i] - origin);
-    local.labels.push_back(cloud.labels[i]);
-    if (!cloud.instances.empty()) local.instances.push_back(cloud.instances[i]);
+  std::vector<char> keep(cloud.points.size(), 1);
+  if (params.point_fraction < 1) {
+    std::mt19937 random(params.seed);
+    std::bernoulli_distribution draw(params.point_fraction);
+    for (char& k : keep) k = draw(random);
   }
+  PointCloud local = subset(cloud, keep);
   if (local.points.empty()) throw InputError("point_fraction leaves no point");
+  translate(local.points, -origin);
   return local;
 }
 
@@ -84,13 +95,7 @@ PointCloud near_surface(const Mesh& mesh, PointCloud points, const Params& param
   stats.surface_band = band.band;
   stats.points_off_surface = band.outside;
   if (band.outside == 0) return points;
-  PointCloud near;
-  for (std::size_t i = 0; i < points.points.size(); ++i)
-    if (band.inside[i]) {
-      near.points.push_back(points.points[i]);
-      near.labels.push_back(points.labels[i]);
-      if (!points.instances.empty()) near.instances.push_back(points.instances[i]);
-    }
+  PointCloud near = subset(points, band.inside);
   if (near.points.empty()) throw InputError("no point lies within the surface band");
   return near;
 }

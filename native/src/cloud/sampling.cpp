@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "mesh/adjacency.hpp"
 #include "mesh/geometry.hpp"
 #include "semcollapse/errors.hpp"
 
@@ -120,20 +121,6 @@ std::vector<std::pair<std::array<std::int64_t, 3>, int>> face_blocks(const Mesh&
   return blocks;
 }
 
-/// A face repeating an earlier face's three vertices (in any order) is the same surface, which
-/// the repair merges into the earlier face: its area is set to 0, so that the surface is sampled
-/// once, with the earlier face's label and instance, not with both faces' mixed.
-void drop_repeated_faces(const Mesh& mesh, std::vector<double>& areas) {
-  std::vector<std::pair<Face, int>> keyed(mesh.faces.size());
-  for (std::size_t f = 0; f < keyed.size(); ++f) {
-    keyed[f] = {mesh.faces[f], static_cast<int>(f)};
-    std::sort(keyed[f].first.begin(), keyed[f].first.end());
-  }
-  std::sort(keyed.begin(), keyed.end());
-  for (std::size_t k = 1; k < keyed.size(); ++k)
-    if (keyed[k].first == keyed[k - 1].first) areas[keyed[k].second] = 0;
-}
-
 }  // namespace
 
 std::uint64_t random_bits(std::uint64_t seed, std::uint64_t stream, std::uint64_t i) {
@@ -185,7 +172,10 @@ PointCloud sample_faces(const Mesh& mesh, const SampleOptions& options) {
     throw InputError("the mesh has no face labels: each sample takes the label of its face");
   const Vec3 origin = bounding_box(mesh).centre();  // national grids keep their precision
   std::vector<double> areas = face_areas(mesh, origin);
-  drop_repeated_faces(mesh, areas);
+  // A repeated face is the same surface: sampled once, with its first copy's label and instance.
+  const std::vector<int> copy_of = first_copies(mesh.faces);
+  for (std::size_t f = 0; f < areas.size(); ++f)
+    if (copy_of[f] != static_cast<int>(f)) areas[f] = 0;
   double area = 0;
   for (double a : areas) area += a;
   if (!(area > 0 && std::isfinite(area))) throw InputError("the mesh has no area to sample");

@@ -30,4 +30,17 @@ std::vector<MeshEdge> edge_faces(const std::vector<Face>& faces) {
   return edges;
 }
 
+std::vector<int> first_copies(const std::vector<Face>& faces) {
+  std::vector<std::pair<Face, int>> keyed(faces.size());  // (sorted corners, face): copies side by side, lowest first
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    keyed[f] = {faces[f], static_cast<int>(f)};
+    std::sort(keyed[f].first.begin(), keyed[f].first.end());
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> first(faces.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+    first[keyed[i].second] = i > 0 && keyed[i].first == keyed[i - 1].first ? first[keyed[i - 1].second] : keyed[i].second;
+  return first;
+}
+
 }  // namespace semcollapse

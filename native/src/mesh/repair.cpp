@@ -24,27 +24,16 @@ bool same_data(const Mesh& mesh, int f, int g) {
 /// Steps 2 and 3. Per input face (corners welded): itself when kept, the kept face it merges into
 /// when a duplicate (always a lower face), -1 when of zero area.
 std::vector<int> face_fates(const Mesh& input, const std::vector<Face>& welded, RepairReport& report) {
-  std::vector<int> fate(welded.size(), -1);
-  std::vector<std::pair<Face, int>> keyed;  // (sorted corners, face): duplicates side by side, lowest first
+  // A face's copies have its corners, hence its area: a kept face merges into a kept one.
+  std::vector<int> fate = first_copies(welded);
   for (int f = 0; f < static_cast<int>(welded.size()); ++f) {
     if (zero_area(input.vertices, welded[f])) {
       ++report.zero_area_faces;
-      continue;
+      fate[f] = -1;
+    } else if (fate[f] != f) {
+      ++report.duplicate_faces;
+      if (!same_data(input, f, fate[f])) ++report.conflicting_duplicates;
     }
-    Face key = welded[f];
-    std::sort(key.begin(), key.end());
-    keyed.emplace_back(key, f);
-  }
-  std::sort(keyed.begin(), keyed.end());
-  for (std::size_t i = 0; i < keyed.size(); ++i) {
-    const int f = keyed[i].second;
-    if (i == 0 || keyed[i].first != keyed[i - 1].first) {
-      fate[f] = f;
-      continue;
-    }
-    fate[f] = fate[keyed[i - 1].second];
-    ++report.duplicate_faces;
-    if (!same_data(input, f, fate[f])) ++report.conflicting_duplicates;
   }
   return fate;
 }
