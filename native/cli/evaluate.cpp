@@ -9,6 +9,7 @@
 #include "io_report.hpp"
 #include "options.hpp"
 #include "progress_display.hpp"
+#include "semcollapse/classes.hpp"
 #include "semcollapse/errors.hpp"
 #include "semcollapse/io.hpp"
 #include "semcollapse/metrics.hpp"
@@ -49,7 +50,8 @@ const char* const kEvaluateUsage =
     "labeled POINTS: distances both ways (original vertices to RESULT, RESULT surface samples to\n"
     "ORIGINAL), wrong points (points whose nearest RESULT face has another label; all, on and off\n"
     "the surface of ORIGINAL, and the floor: ORIGINAL labeled by its points' majority), contour\n"
-    "length, and sanity counts. RESULT needs face labels (PLY face property 'label').\n";
+    "length, and sanity counts. RESULT needs face labels (PLY face property 'label'). A class map\n"
+    "merges the classes of POINTS and RESULT alike.\n";
 
 }  // namespace
 
@@ -64,10 +66,11 @@ int evaluate_command(const std::vector<std::string>& argv) {
   g_progress.check();
   const sc::PointCloud cloud = read_labeled_points(inputs[1], args.read, !args.json);
   g_progress.check();
-  const sc::Mesh result = sc::read_mesh(inputs[2]);
+  sc::Mesh result = sc::read_mesh(inputs[2]);
   g_progress.check();
   if (result.face_labels.empty())
     throw sc::InputError("'" + inputs[2] + "' has no face labels (PLY face property 'label'): is it a structured mesh?");
+  sc::map_classes(args.read.class_map, result.face_labels);  // scored on the merged classes on both sides
   const sc::Metrics metrics = sc::evaluate(original, cloud, result, args.metrics);
   g_progress.check();
   print_metrics(metrics, args.json);

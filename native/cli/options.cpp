@@ -86,6 +86,13 @@ const CLI::Validator kFinite(
     },
     "");
 
+// Infinity is a value some parameters document ("inf: off"); Params::validate refuses it elsewhere.
+const CLI::Validator kNumber(
+    [](std::string& text) {
+      return std::isnan(std::strtod(text.c_str(), nullptr)) ? "expects a number, not '" + text + "'" : "";
+    },
+    "");
+
 void add_param_option(CLI::App& app, const sc::ParamInfo& info, Overrides& overrides) {
   const bool stop = info.group == sc::ParamGroup::Stop;  // 0 or inf means "off": no default shown
   std::visit(
@@ -116,7 +123,7 @@ void add_param_option(CLI::App& app, const sc::ParamInfo& info, Overrides& overr
                           info.option, [&overrides, member](const T& value) { overrides.push_back([=](sc::Params& p) { p.*member = value; }); },
                           std::string(info.help) + (stop ? "" : " [" + to_text(fallback) + "]"))
                        ->option_text(std::is_floating_point_v<T> ? "X" : "N");
-          if constexpr (std::is_floating_point_v<T>) option->check(kFinite);
+          if constexpr (std::is_floating_point_v<T>) option->check(kNumber);
           if constexpr (std::is_unsigned_v<T>) option->check(kNonNegative);
         }
         option->group(sc::group_title(info.group));

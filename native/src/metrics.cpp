@@ -85,20 +85,24 @@ void score_points(const Mesh& original, const TriangleIndex& original_surface, c
   std::vector<Vec3> feet;
   const std::vector<int> original_face = associate(original_surface, cloud.points, 0, &feet);
   const std::vector<int> floor_labels = label_faces(original, cloud, {Occupancy::Auto, 0.1, options.unknown_label});
-  std::size_t all = 0, floor = 0, on = 0, off = 0;
+  std::size_t all = 0, on = 0, off = 0, floor = 0, floor_on = 0;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const bool result_wrong = wrong(result.face_labels[result_face[i]], cloud.labels[i], options.unknown_label);
     all += result_wrong;
-    floor += wrong(floor_labels[original_face[i]], cloud.labels[i], options.unknown_label);
+    const bool floor_wrong = wrong(floor_labels[original_face[i]], cloud.labels[i], options.unknown_label);
+    floor += floor_wrong;
     const bool off_surface = (feet[i] - cloud.points[i]).norm() > options.on_surface;
     m.off_surface_points += off_surface;
     (off_surface ? off : on) += result_wrong;
+    floor_on += floor_wrong && !off_surface;
   }
   const std::size_t n = cloud.points.size();
   m.wrong_point_percent = percent(all, n);
   m.floor_wrong_point_percent = percent(floor, n);
   m.on_surface_wrong_point_percent = percent(on, n - m.off_surface_points);
   m.off_surface_wrong_point_percent = percent(off, m.off_surface_points);
+  m.floor_on_surface_wrong_point_percent = percent(floor_on, n - m.off_surface_points);
+  m.floor_off_surface_wrong_point_percent = percent(floor - floor_on, m.off_surface_points);
 }
 
 }  // namespace

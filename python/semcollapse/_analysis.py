@@ -35,6 +35,10 @@ class Metrics(Record):
     """Wrong points among those within on_surface of the original surface."""
     off_surface_wrong_point_percent: float
     """Wrong points among those farther from it."""
+    floor_on_surface_wrong_point_percent: float
+    """The floor's wrong points among those within on_surface of the original surface."""
+    floor_off_surface_wrong_point_percent: float
+    """The floor's wrong points among those farther from it."""
     off_surface_points: int
     contour_length: float
     """Total length of interior edges between faces of different labels."""

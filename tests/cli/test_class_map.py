@@ -33,6 +33,9 @@ def test_merged_classes_are_the_outputs_classes(semcollapse, three_classes, tmp_
     unmapped = semcollapse("evaluate", mesh, points, merged, "--json")
     assert mapped.returncode == unmapped.returncode == 0, mapped.stderr + unmapped.stderr
     assert json.loads(mapped.stdout)["wrong_point_percent"] < 2 < 30 < json.loads(unmapped.stdout)["wrong_point_percent"]
+    # The map merges the result's classes too: the unmerged run scores as well as the merged one.
+    plain_mapped = semcollapse("evaluate", mesh, points, plain, "--class-map", "3,4,5=4", "--json")
+    assert json.loads(plain_mapped.stdout)["wrong_point_percent"] < 2, plain_mapped.stderr
 
 
 @pytest.mark.parametrize("text, fragment", [("3,4", "has no '='"), ("3,x=4", "'x' is not a label"),

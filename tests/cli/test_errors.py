@@ -106,6 +106,8 @@ def test_output_directory_missing(semcollapse, small_inputs, tmp_path):
     (["--ratio", "1.5"], "ratio"),
     (["--ratio", "nan"], "--ratio"),
     (["--edges", "50", "--alpha", "-1"], "alpha"),
+    (["--edges", "50", "--lambda1", "inf"], "lambda1"),
+    (["--edges", "50", "--weld-distance", "inf"], "weld_distance"),
     (["--edges", "50", "--preset", "fastest"], "fastest"),
     (["--edges", "50", "--boundaries", "colour"], "--boundaries"),
     (["--edges", "50", "--occupancy", "local"], "--occupancy"),
@@ -116,6 +118,12 @@ def test_output_directory_missing(semcollapse, small_inputs, tmp_path):
 ], ids=lambda v: " ".join(v) if isinstance(v, list) else None)
 def test_bad_option(simplify_fails, options, fragment):
     simplify_fails(2, fragment, options=options)
+
+
+def test_infinity_where_an_option_documents_it(semcollapse, small_inputs, tmp_path):
+    run = semcollapse("simplify", *small_inputs, "-o", tmp_path / "r.ply", "--edges", "50", "--surface-band", "inf",
+                      "--max-cost", "inf")
+    assert run.returncode == 0, run.stderr
 
 
 def test_output_option_missing(semcollapse, small_inputs):

@@ -15,7 +15,8 @@ EDGES = 6000  # a fifth of the example's edges: a real simplification, in a minu
 METRIC_KEYS = {
     "mean_original_to_result", "max_original_to_result", "mean_result_to_original", "max_result_to_original",
     "mean_distance", "max_distance", "wrong_point_percent", "floor_wrong_point_percent",
-    "on_surface_wrong_point_percent", "off_surface_wrong_point_percent", "off_surface_points", "contour_length",
+    "on_surface_wrong_point_percent", "off_surface_wrong_point_percent",
+    "floor_on_surface_wrong_point_percent", "floor_off_surface_wrong_point_percent", "off_surface_points", "contour_length",
     "vertices", "edges", "faces",
     "unknown_faces", "non_manifold_edges", "border_edges", "degenerate_faces",
 }

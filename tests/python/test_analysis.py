@@ -129,6 +129,12 @@ def test_evaluate_reports_the_floor_and_the_points_on_and_off_the_surface():
     mixed = sc.evaluate(plane.vertices, plane.faces, points, all_labels, plane.vertices, plane.faces, majority)
     assert mixed.off_surface_points == len(above)
     assert mixed.on_surface_wrong_point_percent == pytest.approx(floor)
+    # The floor of both sets, the points above voting with those of their face.
+    np.add.at(counts, (face[::5], labels[::5]), 1)
+    mixed_majority = counts.argmax(axis=1)
+    assert mixed.floor_on_surface_wrong_point_percent == pytest.approx(100 * np.mean(labels != mixed_majority[face]))
+    assert mixed.floor_off_surface_wrong_point_percent == pytest.approx(
+        100 * np.mean(labels[::5] != mixed_majority[face[::5]]))
     close = sc.evaluate(plane.vertices, plane.faces, points, all_labels, plane.vertices, plane.faces, majority,
                         on_surface=0.6)
     assert close.off_surface_points == 0

@@ -94,6 +94,7 @@ void Params::validate() const {
   require(max_division_rounds >= 0, "max_division_rounds must be >= 0");
   require(point_fraction > 0 && point_fraction <= 1, "point_fraction must be in (0, 1]");
   require(surface_band >= 0, "surface_band must be >= 0 (0: derived from the cloud, inf: off)");
+  require(weld_distance >= 0 && std::isfinite(weld_distance), "weld_distance must be a finite distance >= 0");
   require(min_occupancy >= 0 && min_occupancy <= 1, "min_occupancy must be in [0, 1]");
   require(target_ratio >= 0 && target_ratio <= 1, "target_ratio must be in (0, 1] (0: not used)");
   require(!std::isnan(max_cost), "max_cost must not be NaN");
