@@ -7,7 +7,8 @@ and `--preset urban`, and scored by `semcollapse evaluate` against the case's or
 scored cloud. The floor is the original mesh itself, its faces labeled by their points' majority
 (`label_faces`, as `evaluate` reports it): the wrong points no simplification of it can avoid.
 Columns: what the run's repair did, the points its surface band left out, wrong points (all, on
-and off the original surface) and their excess over the floor, mean and max distance, each also
+and off the original surface) and their excess over the floor (all, on), the same for the IGN
+tiles scored with ASPRS vegetation merged (3,4,5=4, floor and result alike), mean and max distance, each also
 against geometry-only's, non-manifold and border edges, CPU time (user + system, one thread) and
 peak memory of the simplification.
 
@@ -22,8 +23,9 @@ The cases:
 - the 3DBAG block: the OBJ alone, its `o` objects as instances whose boundaries are kept
   (`--boundaries instance`), at a tenth; scored against a cloud sampled on its faces.
 
-Inputs and finished runs are kept in --work, one JSON file per run: an interrupted benchmark
-resumes where it stopped (--fresh runs everything again). The whole St-Barthelemy tile takes
+Inputs and finished runs are kept in --work, one JSON file per run beside its result: an
+interrupted benchmark resumes where it stopped (--fresh runs everything again); the scores are
+measured again from the results each time. The whole St-Barthelemy tile takes
 the complete method many minutes: leave it out with --cases.
 
 usage: benchmarks/real.py [--build DIR] [--data DIR] [--work DIR] [--cases a,b] [--methods a,b] [--fresh]
@@ -62,6 +64,7 @@ class Case:
     prepare: object  # (sc, cli, data, work) -> Inputs
     ratio: float
     flags: list = field(default_factory=list)
+    merged: str | None = None  # a class map the case is also scored with
 
 
 def ign_tile(file):
@@ -113,10 +116,11 @@ def bag(sc, cli, data, work):
     return Inputs(data / "3dbag_gelderseplein.obj", None, points)
 
 
-CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1),
-         Case("ign_building_50m", ign_tile("ign_building_50m.laz"), 0.1),
-         Case("ign_water_50m", ign_tile("ign_water_50m.laz"), 0.1),
-         Case("ign_stbarth_100m", ign_tile("ign_stbarth_100m.laz"), 0.1),
+VEGETATION = "3,4,5=4"  # ASPRS low, medium and high vegetation: one class a surface can show
+CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1, merged=VEGETATION),
+         Case("ign_building_50m", ign_tile("ign_building_50m.laz"), 0.1, merged=VEGETATION),
+         Case("ign_water_50m", ign_tile("ign_water_50m.laz"), 0.1, merged=VEGETATION),
+         Case("ign_stbarth_100m", ign_tile("ign_stbarth_100m.laz"), 0.1, merged=VEGETATION),
          Case("cgal_b9", b9, 0.1),
          Case("sum_alone_quarter", sum_alone, 0.25), Case("sum_alone_tenth", sum_alone, 0.1),
          Case("sum_cloud_quarter", sum_with_cloud, 0.25), Case("sum_cloud_tenth", sum_with_cloud, 0.1),
@@ -124,36 +128,45 @@ CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1),
 
 
 def measure(args, sc, cli, case, method):
-    """One run's figures, from --work when an earlier run left them."""
-    record = args.work / f"run_{case.name}_{method}.json"
-    if record.is_file() and not args.fresh:
-        return json.loads(record.read_text())
+    """One run's figures: the run's own (from --work when an earlier run left them) and its scores,
+    measured again each time from the result it left."""
     inputs = case.prepare(sc, cli, args.data, args.work)
     out, summary = args.work / f"{case.name}_{method}.ply", args.work / f"{case.name}_{method}.txt"
-    command = [cli, "simplify", inputs.original, *([inputs.points] if inputs.points else []), "-o", out,
-               "--ratio", case.ratio, "--no-metrics", "--threads", "1", *case.flags, *METHODS[method]]
-    _, cpu, peak = run_measured(command, stdout_path=summary)
-    text = summary.read_text()
-    repaired = re.search(r"^repaired:\s*(.*)$", text, re.M)
-    band = re.search(r"^band:\s*(\d+) points beyond (\S+)", text, re.M)
-    metrics = evaluate(cli, inputs.original, inputs.scored, out)
-    figures = dict(case=case.name, method=method, input_faces=len(sc.read_mesh(inputs.original).faces),
+    record = args.work / f"run_{case.name}_{method}.json"
+    if record.is_file() and out.is_file() and not args.fresh:
+        run = json.loads(record.read_text())
+    else:
+        command = [cli, "simplify", inputs.original, *([inputs.points] if inputs.points else []), "-o", out,
+                   "--ratio", case.ratio, "--no-metrics", "--threads", "1", *case.flags, *METHODS[method]]
+        _, cpu, peak = run_measured(command, stdout_path=summary)
+        text = summary.read_text()
+        repaired = re.search(r"^repaired:\s*(.*)$", text, re.M)
+        band = re.search(r"^band:\s*(\d+) points beyond (\S+)", text, re.M)
+        run = dict(case=case.name, method=method, input_faces=len(sc.read_mesh(inputs.original).faces),
                    points=len(sc.read_points(inputs.scored).points), repaired=repaired[1] if repaired else "-",
-                   band=f"{band[1]} beyond {float(band[2]):.2f}" if band else "-",
-                   floor=metrics["floor_wrong_point_percent"], wrong=metrics["wrong_point_percent"],
-                   on=metrics["on_surface_wrong_point_percent"], off=metrics["off_surface_wrong_point_percent"],
-                   mean=metrics["mean_distance"], max=metrics["max_distance"], faces=metrics["faces"],
-                   non_manifold=metrics["non_manifold_edges"], border=metrics["border_edges"], cpu=cpu, peak=peak)
-    record.write_text(json.dumps(figures, indent=1))
-    return figures
+                   band=f"{band[1]} beyond {float(band[2]):.2f}" if band else "-", cpu=cpu, peak=peak)
+        record.write_text(json.dumps(run, indent=1))
+    return dict(run, scores=evaluate(cli, inputs.original, inputs.scored, out),
+                merged=evaluate(cli, inputs.original, inputs.scored, out, class_map=case.merged) if case.merged else None)
+
+
+def labels(m):
+    """Wrong points (on / off the surface), the floor (on) and the excess over it (on), in points."""
+    return (f"{m['wrong_point_percent']:.3f} ({m['on_surface_wrong_point_percent']:.2f} / "
+            f"{m['off_surface_wrong_point_percent']:.2f})",
+            f"{m['floor_wrong_point_percent']:.3f} ({m['floor_on_surface_wrong_point_percent']:.2f})",
+            f"{m['wrong_point_percent'] - m['floor_wrong_point_percent']:+.2f} "
+            f"({m['on_surface_wrong_point_percent'] - m['floor_on_surface_wrong_point_percent']:+.2f})")
 
 
 def cells(f, geometry_only):
     g = geometry_only or f
-    return (f["case"], f"{f['input_faces']} / {f['points']}", f["repaired"], f["method"], f["band"], f["faces"],
-            f"{f['wrong']:.3f} ({f['on']:.2f} / {f['off']:.2f})", f"{f['floor']:.3f}", f"{f['wrong'] - f['floor']:+.2f}",
-            f"{f['mean']:.4f} ({f['mean'] / g['mean']:.2f}x)", f"{f['max']:.3f}",
-            f"{f['non_manifold']} / {f['border']}", f"{f['cpu']:.1f} ({f['cpu'] / g['cpu']:.1f}x)", f"{f['peak']:.0f}")
+    m, gm = f["scores"], g["scores"]
+    return (f["case"], f"{f['input_faces']} / {f['points']}", f["repaired"], f["method"], f["band"], m["faces"],
+            *labels(m), *(labels(f["merged"]) if f["merged"] else ("-",) * 3),
+            f"{m['mean_distance']:.4f} ({m['mean_distance'] / gm['mean_distance']:.2f}x)", f"{m['max_distance']:.3f}",
+            f"{m['non_manifold_edges']} / {m['border_edges']}", f"{f['cpu']:.1f} ({f['cpu'] / g['cpu']:.1f}x)",
+            f"{f['peak']:.0f}")
 
 
 def main():
@@ -176,8 +189,9 @@ def main():
     args.work.mkdir(parents=True, exist_ok=True)
     chosen = args.cases.split(",")
     table = Table("case", "input faces / scored points", "repaired", "method", "points left out (band)", "faces",
-                  "wrong % (on / off the surface)", "floor %",
-                  "excess over floor (pp)", "mean dist (vs geometry-only)", "max dist", "non-manifold / border edges",
+                  "wrong % (on / off the surface)", "floor % (on)", "excess over floor, pp (on)",
+                  "merged: wrong % (on / off)", "merged: floor % (on)", "merged: excess, pp (on)",
+                  "mean dist (vs geometry-only)", "max dist", "non-manifold / border edges",
                   "CPU s (vs geometry-only)", "peak MiB")
     for case in (c for c in CASES if c.name in chosen):
         geometry_only = None
@@ -188,7 +202,8 @@ def main():
     write_table(args.out, "real", "Real data", " on `../shared/datasets/real/` (see the module's docstring for the "
                 "cases), one thread. Wrong points and their excess over the floor in percentage points of the "
                 "scored cloud, and among its points on and off the original surface (within 0.3 of it, or "
-                "beyond); points left out: beyond the run's surface band; distances in the data's units "
+                "beyond); merged: the IGN tiles scored again, floor and result alike, with ASPRS vegetation "
+                f"({VEGETATION}) as one class; points left out: beyond the run's surface band; distances in the data's units "
                 "(metres); x: the ratio to geometry-only's.", table)
 
 

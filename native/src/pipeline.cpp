@@ -63,17 +63,29 @@ std::vector<int> boundary_values(const std::vector<int>& labels, const std::vect
   return values;
 }
 
+/// The values that `keep` flags.
+template <class T>
+std::vector<T> kept(const std::vector<T>& values, const std::vector<char>& keep) {
+  std::vector<T> out;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (keep[i]) out.push_back(values[i]);
+  return out;
+}
+
 /// The points (with their labels and instances) that `keep` flags.
 PointCloud subset(const PointCloud& cloud, const std::vector<char>& keep) {
-  PointCloud kept;
-  for (std::size_t i = 0; i < cloud.points.size(); ++i)
-    if (keep[i]) {
-      kept.points.push_back(cloud.points[i]);
-      kept.labels.push_back(cloud.labels[i]);
-      if (!cloud.instances.empty()) kept.instances.push_back(cloud.instances[i]);
-    }
-  return kept;
+  PointCloud out;
+  out.points = kept(cloud.points, keep);
+  out.labels = kept(cloud.labels, keep);
+  out.instances = kept(cloud.instances, keep);
+  return out;
 }
+
+/// Each point's nearest input face and its foot on it (associate()); empty: not measured yet.
+struct Nearest {
+  std::vector<int> faces;
+  std::vector<Vec3> feet;
+};
 
 /// The cloud in the local frame, subsampled to params.point_fraction.
 PointCloud local_cloud(const PointCloud& cloud, const Vec3& origin, const Params& params) {
@@ -89,12 +101,17 @@ PointCloud local_cloud(const PointCloud& cloud, const Vec3& origin, const Params
   return local;
 }
 
-/// The points within Params::surface_band of the input surface (cloud/surface_band.hpp).
-PointCloud near_surface(const Mesh& mesh, PointCloud points, const Params& params, RunStats& stats) {
-  const SurfaceBand band = surface_band(mesh, points.points, params.surface_band, params.threads);
+/// The points within Params::surface_band of the input surface (cloud/surface_band.hpp), and
+/// their `nearest` faces and feet when measuring the band found them.
+PointCloud near_surface(const Mesh& mesh, PointCloud points, const Params& params, RunStats& stats, Nearest& nearest) {
+  SurfaceBand band = surface_band(mesh, points.points, params.surface_band, params.threads);
   stats.surface_band = band.band;
   stats.points_off_surface = band.outside;
-  if (band.outside == 0) return points;
+  if (band.outside == 0) {
+    nearest = {std::move(band.faces), std::move(band.feet)};
+    return points;
+  }
+  nearest = {kept(band.faces, band.inside), kept(band.feet, band.inside)};
   PointCloud near = subset(points, band.inside);
   if (near.points.empty()) throw InputError("no point lies within the surface band");
   return near;
@@ -173,17 +190,18 @@ std::vector<int> followed_values(const PointCloud& points, const Params& params,
   return values;
 }
 
-/// Each point to its nearest face of `mesh`; the points' feet kept when the cloud lies off
-/// the surface (Params::surface_distances).
+/// Each point to its nearest face of `mesh` (`nearest`, when the surface band measured it); the
+/// points' feet kept when the cloud lies off the surface (Params::surface_distances).
 void associate_points(const Mesh& mesh, const PointCloud& points, const Params& params, LabeledFaces& labeled,
-                      RunStats& stats) {
-  std::vector<Vec3> feet;
-  labeled.assign(associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads,
-                           params.surface_distances ? &feet : nullptr));
+                      RunStats& stats, Nearest nearest) {
+  if (nearest.faces.empty())
+    nearest.faces = associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads,
+                              params.surface_distances ? &nearest.feet : nullptr);
+  labeled.assign(std::move(nearest.faces));
   if (params.surface_distances) {
-    stats.cloud_offset = median_offset(points.points, feet);
+    stats.cloud_offset = median_offset(points.points, nearest.feet);
     stats.surface_distances = stats.cloud_offset > kOffSurface * mean_edge_length(mesh);
-    if (stats.surface_distances) labeled.set_feet(std::move(feet));
+    if (stats.surface_distances) labeled.set_feet(std::move(nearest.feet));
   }
 }
 
@@ -242,7 +260,8 @@ Result simplify_sheets(const Mesh& input, const PointCloud& cloud, const Params&
   translate(mesh.vertices, -origin);
   PointCloud local = local_cloud(cloud, origin, params);
   check_overlap(mesh, local.points);
-  const PointCloud points = near_surface(mesh, std::move(local), params, stats);
+  Nearest nearest;
+  const PointCloud points = near_surface(mesh, std::move(local), params, stats, nearest);
   std::vector<int> input_vertex;
   TriMesh tri = to_trimesh(mesh, &input_vertex);  // face i of `mesh` is face handle i of `tri`
   const std::vector<char> locks = vertex_locks(tri, input_vertex, locked, params.lock_border);
@@ -251,7 +270,7 @@ Result simplify_sheets(const Mesh& input, const PointCloud& cloud, const Params&
   std::vector<char> svm_points;
   const std::vector<int> values = followed_values(points, params, svm_points, stats);
   LabeledFaces labeled(points.points, values);
-  if (params.use_point_cloud) associate_points(mesh, points, params, labeled, stats);
+  if (params.use_point_cloud) associate_points(mesh, points, params, labeled, stats, std::move(nearest));
   stats.seconds_association = clock.lap();
   progress->check();
 

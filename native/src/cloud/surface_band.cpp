@@ -35,10 +35,9 @@ SurfaceBand surface_band(const Mesh& mesh, const std::vector<Vec3>& points, doub
   out.inside.assign(points.size(), 1);
   out.band = band;
   if (std::isinf(band) || points.empty()) return out;
-  std::vector<Vec3> feet;
-  associate(TriangleIndex(mesh.vertices, mesh.faces), points, threads, &feet);
+  out.faces = associate(TriangleIndex(mesh.vertices, mesh.faces), points, threads, &out.feet);
   std::vector<double> distances(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) distances[i] = (feet[i] - points[i]).norm();
+  for (std::size_t i = 0; i < points.size(); ++i) distances[i] = (out.feet[i] - points[i]).norm();
   if (!(band > 0)) out.band = derived_band(distances, surface_area(mesh));
   for (std::size_t i = 0; i < points.size(); ++i)
     if (distances[i] > out.band) {

@@ -14,6 +14,10 @@ struct SurfaceBand {
   double band = 0;            ///< the largest distance to the input surface a point may have
   std::vector<char> inside;   ///< per point: within the band
   std::size_t outside = 0;    ///< points beyond it
+  /// Per point, its nearest face and its foot on the surface, as associate() gives them: the
+  /// run's association, measured once. Empty when the band is infinite (nothing was measured).
+  std::vector<int> faces;
+  std::vector<Vec3> feet;
 };
 
 /// The points of `points` within the band around `mesh`'s surface (both in one local frame).
