@@ -2,8 +2,10 @@
 """Every case of ../shared/datasets/real/ (real meshes and real LiDAR), the one runner for real data.
 
 Each case is simplified by geometry-only (`--preset without_point_cloud`, its faces labeled by
-their points' majority at the end), the complete method with the paper's weights (the default)
-and `--preset urban`, and scored by `semcollapse evaluate` against the case's original mesh and
+their points' majority at the end), the complete method with the paper's weights (the default),
+`--preset urban` and `--preset lidar`; on the IGN tiles geometry-only and lidar run again with
+ASPRS vegetation merged (`--class-map 3,4,5=4`: methods `geometry-only+merged`, `lidar+merged`,
+compared with the first). Each is scored by `semcollapse evaluate` against the case's original mesh and
 scored cloud. The floor is the original mesh itself, its faces labeled by their points' majority
 (`label_faces`, as `evaluate` reports it): the wrong points no simplification of it can avoid.
 Columns: what the run's repair did, the points its surface band left out, wrong points (all, on
@@ -44,7 +46,9 @@ import numpy as np
 from results_md import Table, built_cli, evaluate, run_measured, write_table
 
 ROOT = Path(__file__).resolve().parents[1]
-METHODS = {"geometry-only": ["--preset", "without_point_cloud"], "complete": [], "urban": ["--preset", "urban"]}
+METHODS = {"geometry-only": ["--preset", "without_point_cloud"], "complete": [], "urban": ["--preset", "urban"],
+           "lidar": ["--preset", "lidar"]}
+MERGED = "+merged"  # a method run with its case's class map: "geometry-only+merged", "lidar+merged"
 B9_SHIFT = (596693.5, 243676.0, 85.3436)  # b9_training.ply's georeference, off the mesh's centred frame
 
 
@@ -127,6 +131,12 @@ CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1, m
          Case("3dbag_gelderseplein", bag, 0.1, ["--boundaries", "instance"])]
 
 
+def flags(case, method):
+    """The command-line options of a method (a METHODS key, or one + MERGED) on a case."""
+    base = method.removesuffix(MERGED)
+    return [*case.flags, *METHODS[base], *(["--class-map", case.merged] if method != base else [])]
+
+
 def measure(args, sc, cli, case, method):
     """One run's figures: the run's own (from --work when an earlier run left them) and its scores,
     measured again each time from the result it left."""
@@ -137,7 +147,7 @@ def measure(args, sc, cli, case, method):
         run = json.loads(record.read_text())
     else:
         command = [cli, "simplify", inputs.original, *([inputs.points] if inputs.points else []), "-o", out,
-                   "--ratio", case.ratio, "--no-metrics", "--threads", "1", *case.flags, *METHODS[method]]
+                   "--ratio", case.ratio, "--no-metrics", "--threads", "1", *flags(case, method)]
         _, cpu, peak = run_measured(command, stdout_path=summary)
         text = summary.read_text()
         repaired = re.search(r"^repaired:\s*(.*)$", text, re.M)
@@ -176,7 +186,10 @@ def main():
     parser.add_argument("--work", type=Path, default=Path(tempfile.gettempdir()) / "semcollapse-real",
                         help="inputs made from the data and finished runs (kept: a new run resumes)")
     parser.add_argument("--cases", default=",".join(c.name for c in CASES), help="comma-separated case names")
-    parser.add_argument("--methods", default=",".join(METHODS), help="comma-separated: " + ", ".join(METHODS))
+    methods = [*METHODS, "geometry-only" + MERGED, "lidar" + MERGED]
+    parser.add_argument("--methods", default=",".join(methods),
+                        help="comma-separated: " + ", ".join(METHODS) + f", each also with {MERGED} (the case's class "
+                        "map in the run: the IGN tiles')")
     parser.add_argument("--fresh", action="store_true", help="run again what --work already holds")
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "results.md")
     args = parser.parse_args()
@@ -194,11 +207,15 @@ def main():
                   "mean dist (vs geometry-only)", "max dist", "non-manifold / border edges",
                   "CPU s (vs geometry-only)", "peak MiB")
     for case in (c for c in CASES if c.name in chosen):
-        geometry_only = None
+        baselines = {}  # geometry-only's figures, unmerged and merged: what the ratios compare with
         for method in args.methods.split(","):
+            if method.endswith(MERGED) and not case.merged:
+                continue
             figures = measure(args, sc, cli, case, method)
-            geometry_only = geometry_only or (figures if method == "geometry-only" else None)
-            table.add(*cells(figures, geometry_only))
+            merged = method.endswith(MERGED)
+            if method.removesuffix(MERGED) == "geometry-only":
+                baselines[merged] = figures
+            table.add(*cells(figures, baselines.get(merged)))
     write_table(args.out, "real", "Real data", " on `../shared/datasets/real/` (see the module's docstring for the "
                 "cases), one thread. Wrong points and their excess over the floor in percentage points of the "
                 "scored cloud, and among its points on and off the original surface (within 0.3 of it, or "

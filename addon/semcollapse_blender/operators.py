@@ -120,7 +120,7 @@ class SEMCOLLAPSE_OT_cancel(bpy.types.Operator):
 
 
 class SEMCOLLAPSE_OT_load_preset(bpy.types.Operator):
-    """Set the method's parameters to a row of the paper's Table 1, or to the urban preset"""
+    """Set the method's parameters to a row of the paper's Table 1, or to the urban or the lidar preset"""
 
     bl_idname = "semcollapse.load_preset"
     bl_label = "Load Preset"

@@ -38,7 +38,7 @@ TEST(Params, WithoutPointCloudPresetMatchesTable1) {
 TEST(Params, EveryPresetNameResolves) {
   int count = 0;
   for (const char* const* name = preset_names(); *name; ++name, ++count) EXPECT_NO_THROW(preset(*name));
-  EXPECT_EQ(count, 7);
+  EXPECT_EQ(count, 8);
   EXPECT_THROW(preset("nonsense"), InputError);
 }
 

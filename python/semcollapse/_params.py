@@ -70,9 +70,10 @@ class Params(_core.Params):
 
     @classmethod
     def preset(cls, name: str) -> Params:
-        """The parameters of a row of the paper's Table 1, or "urban": its semantic weights (beta, gamma)
-        a thousandth of the paper's and occupancy "poisson", for cities in metres (see preset_names());
-        ValueError for another name."""
+        """The parameters of a row of the paper's Table 1; "urban": its semantic weights (beta, gamma)
+        a thousandth of the paper's and occupancy "poisson", for cities in metres; or "lidar": no label
+        placement (lambda6 = lambda7 = 0) and no division, beta three times the paper's and
+        min_occupancy 0, for airborne LiDAR (see preset_names()); ValueError for another name."""
         return cls(**_values(_core.preset(name)))
 
     def as_dict(self) -> dict[str, Any]:
@@ -93,7 +94,7 @@ class Params(_core.Params):
 
 
 def preset_names() -> list[str]:
-    """The names accepted by Params.preset(): the paper's Table 1 rows in its order, then "urban"."""
+    """The names accepted by Params.preset(): the paper's Table 1 rows in its order, then "urban" and "lidar"."""
     return _core.preset_names()
 
 

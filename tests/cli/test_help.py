@@ -51,7 +51,7 @@ def test_simplify_help_shows_paper_defaults(semcollapse, option, default):
 def test_simplify_help_lists_presets(semcollapse):
     text = semcollapse("simplify", "--help").stdout
     for preset in ["complete", "without_point_cloud", "without_segmentation_placement", "without_direct_search",
-                   "without_initial_division", "without_edge_points", "urban"]:
+                   "without_initial_division", "without_edge_points", "urban", "lidar"]:
         assert preset in text
 
 

@@ -73,9 +73,10 @@ def test_validate_requires_a_stopping_criterion():
     sc.Params(target_ratio=0.5).validate()
 
 
-def test_presets_are_table_1_and_urban():
+def test_presets_are_table_1_urban_and_lidar():
     assert sc.preset_names() == ["complete", "without_point_cloud", "without_segmentation_placement",
-                                 "without_direct_search", "without_initial_division", "without_edge_points", "urban"]
+                                 "without_direct_search", "without_initial_division", "without_edge_points", "urban",
+                                 "lidar"]
     urban, paper = sc.Params.preset("urban"), sc.Params()
     assert (urban.beta, urban.gamma, urban.occupancy) == (paper.beta / 1000, paper.gamma / 1000, "poisson")
     changed = ("beta", "gamma", "occupancy")
@@ -91,6 +92,12 @@ def test_presets_are_table_1_and_urban():
     assert not sc.Params.preset("without_direct_search").direct_search
     assert not sc.Params.preset("without_initial_division").initial_division
     assert not sc.Params.preset("without_edge_points").edge_points
+    lidar = sc.Params.preset("lidar")
+    changed = {"segmentation_placement": False, "lambda6": 0, "lambda7": 0, "initial_division": False,
+               "beta": 3 * paper.beta, "min_occupancy": 0}
+    assert {k: v for k, v in lidar.as_dict().items() if k in changed} == changed
+    assert {k: v for k, v in lidar.as_dict().items() if k not in changed} == \
+        {k: v for k, v in paper.as_dict().items() if k not in changed}
 
 
 def test_unknown_preset_is_value_error():
@@ -103,4 +110,5 @@ def test_unknown_preset_is_value_error():
 def test_every_preset_describes_itself():
     assert sc.preset_description("without_point_cloud") == "Table 1 row 'without point cloud'"
     assert "cities in metres" in sc.preset_description("urban")
+    assert "airborne LiDAR" in sc.preset_description("lidar")
     assert all(sc.preset_description(name) for name in sc.preset_names())

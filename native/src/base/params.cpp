@@ -24,6 +24,7 @@ const PresetInfo kPresets[] = {
     {"without_initial_division", "Table 1 row 'without initial division'"},
     {"without_edge_points", "Table 1 row 'without edge points'"},
     {"urban", "Semantic weights a thousandth of the paper's and the Poisson occupancy test, for cities in metres"},
+    {"lidar", "Labels weigh in the collapse cost only (no label planes, no division), for airborne LiDAR"},
 };
 
 std::string known_presets() {
@@ -141,6 +142,19 @@ Params preset(const std::string& name) {
     p.beta /= 1000;
     p.gamma /= 1000;
     p.occupancy = Occupancy::Poisson;
+    return p;
+  }
+  if (name == "lidar") {
+    // Not in the paper (README, "Airborne LiDAR"; docs/results.md, real data). Where the classes
+    // of airborne LiDAR interleave, no plane separates them: SVM fits and direct searches (95 % of
+    // the complete method's time there) and the division they drive buy little. Without them the
+    // labels still steer which edges collapse, through Cs at three times the paper's weight. Every
+    // face is labeled by its points however few: a face called unknown makes all of them wrong.
+    p.segmentation_placement = false;
+    p.lambda6 = p.lambda7 = 0;
+    p.initial_division = false;
+    p.beta *= 3;
+    p.min_occupancy = 0;
     return p;
   }
   throw InputError("unknown preset '" + name + "' (known: " + known_presets() + ")");
