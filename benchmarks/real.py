@@ -17,8 +17,8 @@ peak memory of the simplification.
 The cases:
 - IGN LiDAR HD tiles: the cloud alone; its first-surface TIN (`semcollapse mesh --cell 0.5`) is
   the original, simplified with the tile's points to a tenth of its faces;
-- CGAL's b9: the OFF mesh with the training file's labeled points (shifted into the mesh's frame;
-  its unlabeled points, -1, are left out), at a tenth;
+- CGAL's b9: the OFF mesh with the training file's points (shifted into the mesh's frame; its
+  unlabeled points, -1, the unknown label, shape the mesh but neither vote nor are scored), at a tenth;
 - the SUM crop: from its labeled mesh alone (a cloud sampled on the faces by the run), and with a
   cloud sampled evenly on the faces by trimesh (`sample_surface_even`, 20 points per face, seed 1,
   labels from the faces), at a quarter and a tenth; both scored against the trimesh cloud;
@@ -81,11 +81,10 @@ def ign_tile(file):
 
 
 def b9(sc, cli, data, work):
-    points = work / "b9_labeled.ply"
+    points = work / "b9_training.ply"
     if not points.is_file():
         cloud = sc.read_points(data / "cgal_b9" / "b9_training.ply")
-        labeled = cloud.labels >= 0
-        sc.write_points(points, cloud.points[labeled] - np.array(B9_SHIFT), cloud.labels[labeled])
+        sc.write_points(points, cloud.points - np.array(B9_SHIFT), cloud.labels)
     return Inputs(data / "cgal_b9" / "b9_mesh.off", points, points)
 
 

@@ -77,7 +77,8 @@ bool wrong(int face_label, int point_label, int unknown) { return face_label == 
 
 double percent(std::size_t part, std::size_t whole) { return whole ? 100.0 * part / whole : 0; }
 
-/// The wrong points against the result (all, on and off the original surface) and against the floor.
+/// The wrong points against the result (all, on and off the original surface) and against the floor,
+/// among the labeled points: one of the unknown label is unlabeled, not scored.
 void score_points(const Mesh& original, const TriangleIndex& original_surface, const PointCloud& cloud,
                   const Mesh& result, const TriangleIndex& result_surface, const MetricsOptions& options,
                   Metrics& m) {
@@ -85,8 +86,10 @@ void score_points(const Mesh& original, const TriangleIndex& original_surface, c
   std::vector<Vec3> feet;
   const std::vector<int> original_face = associate(original_surface, cloud.points, 0, &feet);
   const std::vector<int> floor_labels = label_faces(original, cloud, {Occupancy::Auto, 0.1, options.unknown_label});
-  std::size_t all = 0, on = 0, off = 0, floor = 0, floor_on = 0;
+  std::size_t all = 0, on = 0, off = 0, floor = 0, floor_on = 0, n = 0;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (cloud.labels[i] == options.unknown_label) continue;
+    ++n;
     const bool result_wrong = wrong(result.face_labels[result_face[i]], cloud.labels[i], options.unknown_label);
     all += result_wrong;
     const bool floor_wrong = wrong(floor_labels[original_face[i]], cloud.labels[i], options.unknown_label);
@@ -96,7 +99,6 @@ void score_points(const Mesh& original, const TriangleIndex& original_surface, c
     (off_surface ? off : on) += result_wrong;
     floor_on += floor_wrong && !off_surface;
   }
-  const std::size_t n = cloud.points.size();
   m.wrong_point_percent = percent(all, n);
   m.floor_wrong_point_percent = percent(floor, n);
   m.on_surface_wrong_point_percent = percent(on, n - m.off_surface_points);
@@ -123,7 +125,7 @@ Metrics evaluate(const Mesh& original, const PointCloud& cloud, const Mesh& resu
   validate(original);
   validate(cloud);
   validate(result);
-  check_unknown_label(cloud, options.unknown_label);
+  check_some_labeled(cloud, options.unknown_label);
   if (options.samples > MetricsOptions::max_samples)
     throw InputError("samples must be at most " + std::to_string(MetricsOptions::max_samples) + ", not " +
                      std::to_string(options.samples));

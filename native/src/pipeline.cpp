@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 
+#include "base/unlabeled.hpp"
 #include "mesh/association.hpp"
 #include "mesh/repair.hpp"
 #include "mesh/weld.hpp"
@@ -133,7 +134,7 @@ void check_inputs(const Mesh& input, const PointCloud& cloud, const Params& para
   if (!locked.empty() && locked.size() != input.vertices.size())
     throw InputError("the lock mask has " + std::to_string(locked.size()) + " flags for " +
                      std::to_string(input.vertices.size()) + " vertices");
-  check_unknown_label(cloud, params.unknown_label);
+  check_some_labeled(cloud, params.unknown_label);
 }
 
 double mean_edge_length(const Mesh& mesh) {
@@ -175,10 +176,14 @@ void divide(TriMesh& tri, LabeledFaces& labeled, const Params& params, const std
 
 /// What the mesh follows (division, costs, SVM planes, the collapse's labels): the
 /// boundary values where the neighbourhood supports them; `svm_points` flags the points the
-/// label planes train on. The final labels and the metrics keep the labels as given.
+/// label planes train on; a point of the unknown label is kUnlabeled. The final labels and the
+/// metrics keep the labels as given.
 std::vector<int> followed_values(const PointCloud& points, const Params& params, std::vector<char>& svm_points,
                                  RunStats& stats) {
   std::vector<int> values = boundary_values(points.labels, points.instances, params.boundaries);
+  if (params.boundaries != Boundaries::Instance)
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (points.labels[i] == params.unknown_label) values[i] = kUnlabeled;
   if (params.use_point_cloud) {
     if (params.label_support > 0 || params.edge_points) {
       const Neighbourhoods neighbourhoods(points.points, params.edge_point_neighbours, params.threads);
@@ -221,8 +226,13 @@ Mesh final_mesh(TriMesh& tri, const PointCloud& points, const Params& params, co
   const std::vector<int> point_face =
       associate(TriangleIndex(mesh.vertices, mesh.faces), points.points, params.threads);
   const LabelingOptions labeling{params.occupancy, params.min_occupancy, params.unknown_label};
-  mesh.face_labels = label_faces(mesh, point_face, points.labels, labeling);
-  FaceConfidence support = face_confidence(mesh.face_labels, point_face, points.labels);
+  LabelingOptions by_labels = labeling;
+  by_labels.unlabeled_points = true;
+  mesh.face_labels = label_faces(mesh, point_face, points.labels, by_labels);
+  std::vector<int> voting_face = point_face;  // the confidence is that of the labeled points
+  for (std::size_t i = 0; i < voting_face.size(); ++i)
+    if (points.labels[i] == params.unknown_label) voting_face[i] = -1;
+  FaceConfidence support = face_confidence(mesh.face_labels, voting_face, points.labels);
   mesh.face_label_share = std::move(support.share);
   mesh.face_point_counts = std::move(support.count);
   if (!points.instances.empty()) mesh.face_instances = label_faces(mesh, point_face, points.instances, labeling);
@@ -334,7 +344,9 @@ std::vector<int> label_faces(const Mesh& input, const PointCloud& cloud, const L
   translate(mesh.vertices, -origin);
   std::vector<Vec3> points = cloud.points;
   translate(points, -origin);
-  return label_faces(mesh, associate(TriangleIndex(mesh.vertices, mesh.faces), points), cloud.labels, options);
+  LabelingOptions labeling = options;
+  labeling.unlabeled_points = true;
+  return label_faces(mesh, associate(TriangleIndex(mesh.vertices, mesh.faces), points), cloud.labels, labeling);
 }
 
 Result simplify(const Mesh& input, const PointCloud& cloud, const Params& params, Progress* progress,

@@ -1,5 +1,6 @@
 // Inputs an attacker or a careless user could give: each test reproduces a failure
 // once seen (a crash, a silent corruption, an unclear or late error) on a small case.
+#include <algorithm>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/socket.h>
@@ -208,17 +209,32 @@ TEST(Hardening, AnyIntegerIsALabel) {
             evaluate(s.mesh, plain, b.mesh).wrong_point_percent);
 }
 
-TEST(Hardening, TheUnknownLabelIsRefusedInTheCloud) {
+TEST(Hardening, UnlabeledPointsShapeTheMeshButAreNotScored) {
+  // A second cloud over the same surface whose points carry the unknown label, -1: as CGAL's
+  // b9 training file, where no one classified them.
   Scene s;
-  s.cloud.labels[40] = -1;
-  expect_error([&] { simplify(s.mesh, s.cloud, quick()); }, "point 40 has label -1, the label of unknown faces");
-  Mesh labeled = s.mesh;
-  labeled.face_labels.assign(labeled.faces.size(), 1);
-  expect_error([&] { evaluate(s.mesh, s.cloud, labeled); }, "point 40 has label -1");
+  PointCloud mixed = s.cloud;
+  const PointCloud unlabeled = test::sample_cloud(3000, 10, test::bumps, [](double, double) { return -1; }, 11);
+  mixed.points.insert(mixed.points.end(), unlabeled.points.begin(), unlabeled.points.end());
+  mixed.labels.insert(mixed.labels.end(), unlabeled.labels.begin(), unlabeled.labels.end());
+  const Result with = simplify(s.mesh, mixed, quick());
+  const Result without = simplify(s.mesh, s.cloud, quick());
+  EXPECT_NE(with.mesh.vertices, without.mesh.vertices);  // they weigh in C_g
+  for (int label : with.mesh.face_labels) EXPECT_TRUE(label == 1 || label == 2) << label;  // no vote
+  const Metrics scored = evaluate(s.mesh, mixed, with.mesh), labeled_only = evaluate(s.mesh, s.cloud, with.mesh);
+  EXPECT_EQ(scored.wrong_point_percent, labeled_only.wrong_point_percent);
+  EXPECT_EQ(scored.on_surface_wrong_point_percent, labeled_only.on_surface_wrong_point_percent);
+  EXPECT_EQ(scored.off_surface_points, labeled_only.off_surface_points);
+  // Another unknown label makes -1 a label like any other, which faces may then carry.
   Params other = quick();
   other.unknown_label = -9;
-  const Result result = simplify(s.mesh, s.cloud, other);
-  EXPECT_NO_THROW(evaluate(s.mesh, s.cloud, result.mesh, {0, 1, -9}));
+  const Result voted = simplify(s.mesh, mixed, other);
+  EXPECT_NE(std::count(voted.mesh.face_labels.begin(), voted.mesh.face_labels.end(), -1), 0);
+  EXPECT_GT(evaluate(s.mesh, mixed, voted.mesh, {0, 1, -9}).wrong_point_percent, 0);
+  expect_error([&] { simplify(s.mesh, unlabeled, quick()); }, "every point has label -1, the unknown label");
+  Mesh labeled = s.mesh;
+  labeled.face_labels.assign(labeled.faces.size(), 1);
+  expect_error([&] { evaluate(s.mesh, unlabeled, labeled); }, "no point is labeled");
 }
 
 // ---- 5: the overlap check ----

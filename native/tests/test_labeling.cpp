@@ -85,6 +85,23 @@ TEST(Labeling, TooFewPointsIsUnknown) {
   EXPECT_EQ(label_faces(mesh, votes.face, votes.value, options), (std::vector<int>{2, 2, 4, 99}));
 }
 
+TEST(Labeling, UnlabeledPointsFillTheirFaceButDoNotVote) {
+  // 60 points on four equal faces: 15 expected on each.
+  const Mesh mesh = strip({0, 1, 2});
+  Votes votes;
+  votes.add(0, 2);
+  votes.add(0, -1, 14);  // occupied by the unlabeled points, labeled by its one labeled point
+  votes.add(1, -1, 15);  // only unlabeled points: the label of its one neighbour, face 0
+  votes.add(2, 4, 15);
+  votes.add(3, 4, 15);
+  LabelingOptions options;
+  options.occupancy = Occupancy::Paper;
+  options.unlabeled_points = true;
+  EXPECT_EQ(label_faces(mesh, votes.face, votes.value, options), (std::vector<int>{2, 2, 4, 4}));
+  options.unlabeled_points = false;  // -1 is then a value that wins faces 0 and 1
+  EXPECT_EQ(label_faces(mesh, votes.face, votes.value, options), (std::vector<int>{-1, -1, 4, 4}));
+}
+
 TEST(Labeling, TinyFaceTakesTheNeighbourSharingTheLongestEdge) {
   const Mesh mesh = sliver_between_three();
   Votes votes;

@@ -1,7 +1,8 @@
 """Real data of ../shared/datasets/real/ through the command a user runs (skipped when it is absent).
 
 Whole tiles and the complete method on them belong to benchmarks/real.py; here: the SUM crop (small),
-the IGN tiles from their LAS/LAZ alone, and the 3DBAG block's repair and weld, geometry-only.
+the IGN tiles from their LAS/LAZ alone, b9's partly labeled cloud, and the 3DBAG block's repair and
+weld, geometry-only.
 """
 
 from __future__ import annotations
@@ -130,6 +131,27 @@ def test_ign_tile_crop_complete_method_from_the_cloud_alone(cli, real, name, tmp
     print(f"{name}, 20 m crop: {inside.sum()} points; {summary.splitlines()[-18:]}")
     assert metrics["non-manifold edges"] == "0" and float(metrics["wrong points (%)"]) < 50
     assert sc.read_mesh(out).face_labels is not None
+
+
+# ------------------------------------------------------------------ CGAL's b9: a partly labeled cloud
+
+
+def test_b9_unlabeled_training_points_shape_the_mesh_but_are_not_scored(real):
+    mesh_path, training = real / "cgal_b9" / "b9_mesh.off", real / "cgal_b9" / "b9_training.ply"
+    if not training.is_file():
+        pytest.skip(f"{training} is absent")
+    mesh, cloud = sc.read_mesh(mesh_path), sc.read_points(training)
+    points = cloud.points - np.array([596693.5, 243676.0, 85.3436])  # its georeference, off the mesh's frame
+    unlabeled = cloud.labels == -1
+    assert unlabeled.mean() > 0.85  # 19,853 of 22,300 (the datasets' README)
+    run = sc.simplify(mesh.vertices, mesh.faces, points, cloud.labels, target_ratio=0.1)
+    labeled_only = sc.simplify(mesh.vertices, mesh.faces, points[~unlabeled], cloud.labels[~unlabeled],
+                               target_ratio=0.1)
+    assert set(np.unique(run.face_labels)) <= {0, 1, 2, -1}
+    assert not np.array_equal(run.vertices, labeled_only.vertices)  # the unlabeled points weigh in Cg
+    scores = [sc.evaluate(mesh.vertices, mesh.faces, p, l, run.vertices, run.faces, run.face_labels)
+              for p, l in [(points, cloud.labels), (points[~unlabeled], cloud.labels[~unlabeled])]]
+    assert scores[0].wrong_point_percent == scores[1].wrong_point_percent < 1
 
 
 # ------------------------------------------------------------------ 3DBAG: a defective city model

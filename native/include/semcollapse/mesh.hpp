@@ -52,9 +52,10 @@ void validate(const Mesh& mesh);
 /// infinite or beyond kMaxCoordinate, or a label (or instance) array of the wrong length.
 void validate(const PointCloud& cloud);
 
-/// Throws InputError when a point carries `unknown_label`: unknown faces could not be
-/// told apart from faces of that class, in the result and in its metrics.
-void check_unknown_label(const PointCloud& cloud, int unknown_label);
+/// Throws InputError when every point carries `unknown_label`: a point of the unknown label is
+/// unlabeled (a sample of the surface that votes for no label and is not scored), and a cloud
+/// needs labeled ones.
+void check_some_labeled(const PointCloud& cloud, int unknown_label);
 
 struct BoundingBox {
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);

@@ -31,7 +31,8 @@ struct MetricsOptions {
   static constexpr std::size_t max_samples = 10'000'000;
   std::size_t samples = 0;  ///< result-surface samples, at most max_samples; 0: as many as original vertices
   unsigned seed = 1;
-  int unknown_label = -1;   ///< faces with this label count as wrong for their points
+  /// Faces with this label count as wrong for their points; points with it are unlabeled, not scored.
+  int unknown_label = -1;
   /// Points within this distance of the original surface are on it (the on/off-surface figures):
   /// in the data's units, 0.3 m for airborne LiDAR in metres. Fixed, never a run's own band.
   double on_surface = 0.3;

@@ -52,11 +52,14 @@ struct LabelingOptions {
   Occupancy occupancy = Occupancy::Auto;  ///< how a face's expected point count is found
   double min_occupancy = 0.1;  ///< share of the expected point count below which a face is unknown
   int unknown = -1;
+  /// Points of value `unknown` are unlabeled: samples of their face's surface, counted in its
+  /// occupancy, that vote for no value. Off: `unknown` is a value like any other.
+  bool unlabeled_points = false;
 };
 
 /// The label of each face of `mesh` from the cloud's labels as simplify() labels its result
 /// (section 7): every point to its nearest face, then the majority and occupancy rule with
-/// the neighbour fill. Works around a local origin, so national-grid coordinates stay exact.
+/// the neighbour fill; points of the unknown label are unlabeled (LabelingOptions::unlabeled_points). Works around a local origin, so national-grid coordinates stay exact.
 std::vector<int> label_faces(const Mesh& mesh, const PointCloud& cloud, const LabelingOptions& options);
 
 /// Throws InputError unless at least half the points lie within the bounding box of the mesh's faces

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "base/unlabeled.hpp"
+
 namespace semcollapse {
 
 std::vector<char> find_edge_points(const Neighbourhoods& neighbourhoods, const std::vector<int>& labels) {
@@ -9,9 +11,10 @@ std::vector<char> find_edge_points(const Neighbourhoods& neighbourhoods, const s
     throw std::invalid_argument("find_edge_points: one label per point expected");
   std::vector<char> edge(labels.size(), 0);
   for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] == kUnlabeled) continue;
     const int* neighbours = neighbourhoods.of(i);
     for (std::size_t j = 0; j < neighbourhoods.width(); ++j)
-      if (labels[neighbours[j]] != labels[i]) {
+      if (labels[neighbours[j]] != labels[i] && labels[neighbours[j]] != kUnlabeled) {
         edge[i] = 1;
         break;
       }

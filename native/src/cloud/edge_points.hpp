@@ -7,7 +7,8 @@
 
 namespace semcollapse {
 
-/// One flag per point of `neighbourhoods`: some neighbour's label differs from its own.
+/// One flag per point of `neighbourhoods`: some neighbour's label differs from its own
+/// (kUnlabeled points are never edge points, nor make one).
 std::vector<char> find_edge_points(const Neighbourhoods& neighbourhoods, const std::vector<int>& labels);
 
 /// The same, building the k-nearest-neighbour neighbourhoods on `threads` workers (0: every core).

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/unlabeled.hpp"
+
 namespace semcollapse {
 
 std::vector<int> supported_values(const Neighbourhoods& neighbourhoods, const std::vector<int>& values,
@@ -16,6 +18,7 @@ std::vector<int> supported_values(const Neighbourhoods& neighbourhoods, const st
   const std::size_t k = neighbourhoods.width();
   std::vector<std::pair<int, int>> votes;  // (value, neighbours carrying it): a handful of values
   for (std::size_t i = 0; i < values.size() && min_support > 0 && k > 0; ++i) {
+    if (values[i] == kUnlabeled) continue;
     const int* neighbours = neighbourhoods.of(i);
     int agree = 0;
     for (std::size_t j = 0; j < k; ++j) agree += values[neighbours[j]] == values[i];
@@ -23,6 +26,7 @@ std::vector<int> supported_values(const Neighbourhoods& neighbourhoods, const st
     votes.clear();
     for (std::size_t j = 0; j < k; ++j) {
       const int v = values[neighbours[j]];
+      if (v == kUnlabeled) continue;
       auto it = std::find_if(votes.begin(), votes.end(), [v](const auto& vote) { return vote.first == v; });
       if (it == votes.end())
         votes.emplace_back(v, 1);
@@ -33,7 +37,7 @@ std::vector<int> supported_values(const Neighbourhoods& neighbourhoods, const st
     const auto best = std::min_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) {
       return a.second != b.second ? a.second > b.second : a.first < b.first;
     });
-    if (best->second > agree) {
+    if (best != votes.end() && best->second > agree) {
       supported[i] = best->first;
       ++count;
     }

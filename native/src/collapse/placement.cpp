@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "base/unlabeled.hpp"
 #include "planes/svm.hpp"
 
 namespace semcollapse {
@@ -127,9 +128,11 @@ void Placement::search_placement(const Star& star, PlacementScratch& s) const {
   const CostedPoints sample(star.points.size());
   for (std::size_t i = 0; i < sample.size(); ++i) {
     const int p = star.points[sample[i]];
+    if (labeled_->values()[p] == kUnlabeled) continue;
     q.points.push_back(labeled_->cloud()[p]);
     q.labels.push_back(labeled_->values()[p]);
   }
+  if (q.points.empty()) return;  // the faces' labels came from their neighbours
   direct_searches_.fetch_add(1, std::memory_order_relaxed);
   const DirectSearchResult r = direct_search(q);
   if (!r.found) return;

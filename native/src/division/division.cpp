@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "base/unlabeled.hpp"
 #include "mesh/geometry.hpp"
 #include "planes/svm.hpp"
 
@@ -63,8 +64,14 @@ class Divider {
   }
 
   bool mixed(FaceHandle face) const {
-    const std::vector<int>& ids = faces_.points(face);
-    return std::any_of(ids.begin(), ids.end(), [&](int i) { return labels_[i] != labels_[ids.front()]; });
+    // Two labels among the face's points; kUnlabeled ones carry none.
+    int first = kUnlabeled;
+    for (int i : faces_.points(face)) {
+      if (labels_[i] == kUnlabeled) continue;
+      if (first == kUnlabeled) first = labels_[i];
+      if (labels_[i] != first) return true;
+    }
+    return false;
   }
 
   void divide(FaceHandle face) {
@@ -137,6 +144,7 @@ class Divider {
     svm_points_.clear();
     svm_positive_.clear();
     for (int i : ids) {
+      if (labels_[i] == kUnlabeled) continue;
       svm_points_.push_back(points_[i]);
       svm_positive_.push_back(labels_[i] == majority);
     }

@@ -30,8 +30,9 @@ std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_fac
   for (std::size_t i = 0; i < point_face.size(); ++i) {
     if (point_face[i] < 0) continue;
     if (point_face[i] >= n) throw InputError("label_faces: point associated with a face out of range");
-    values[point_face[i]].push_back(
-        static_cast<int>(std::lower_bound(distinct.begin(), distinct.end(), point_values[i]) - distinct.begin()));
+    const bool unlabeled = options.unlabeled_points && point_values[i] == options.unknown;
+    values[point_face[i]].push_back(unlabeled ? kUnlabeled : static_cast<int>(std::lower_bound(
+        distinct.begin(), distinct.end(), point_values[i]) - distinct.begin()));
   }
 
   const auto corner = [&](int f, int k) -> const Vec3& { return mesh.vertices[mesh.faces[f][k]]; };

@@ -18,7 +18,8 @@ namespace semcollapse {
 /// is unknown where the shortfall means something (LabelRule::label); else it
 /// keeps its points' majority or, with no point, takes the value sharing most
 /// edge length with it among its valued neighbours (ties: smallest), filled in
-/// rounds through chains of such faces; none: unknown.
+/// rounds through chains of such faces; none: unknown. With options.unlabeled_points, a point
+/// of value options.unknown counts in its face's occupancy but votes for no value.
 std::vector<int> label_faces(const Mesh& mesh, const std::vector<int>& point_face,
                              const std::vector<int>& point_values, const LabelingOptions& options);
 

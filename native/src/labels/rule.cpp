@@ -12,7 +12,7 @@ int majority_label(const int* labels, std::size_t count) {
   // Few distinct labels per face: a quadratic count beats any map here.
   for (std::size_t i = 0; i < count; ++i) {
     const int l = labels[i];
-    if (best_count > 0 && l == best) continue;
+    if (l == kUnlabeled || (best_count > 0 && l == best)) continue;
     std::size_t n = 0;
     for (std::size_t j = 0; j < count; ++j) n += labels[j] == l;
     if (n > best_count || (n == best_count && l < best)) best = l, best_count = n;
@@ -52,7 +52,7 @@ double LabelRule::fill_length(const Vec3& a, const Vec3& b, const Vec3& c, const
 
 int LabelRule::mislabeled(const int* labels, std::size_t count, int label) {
   int wrong = 0;
-  for (std::size_t i = 0; i < count; ++i) wrong += labels[i] != label;
+  for (std::size_t i = 0; i < count; ++i) wrong += labels[i] != label && labels[i] != kUnlabeled;
   return wrong;
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/unlabeled.hpp"
 #include "labels/density.hpp"
 
 namespace semcollapse {
@@ -18,7 +19,8 @@ constexpr int kNoLabel = INT_MIN;
 /// Label of a face with too few points for its area: all its points count as mislabeled.
 constexpr int kUnknown = INT_MIN + 1;
 
-/// Majority vote; ties go to the smallest label. kNoLabel when `count` is 0.
+/// Majority vote; ties go to the smallest label; kUnlabeled points do not vote. kNoLabel when
+/// no label votes.
 int majority_label(const int* labels, std::size_t count);
 
 class LabelRule {
@@ -42,7 +44,7 @@ class LabelRule {
   /// (a sample of a star's points, CostedPoints) in the occupancy.
   int label(const int* labels, std::size_t count, const Vec3& a, const Vec3& b, const Vec3& c,
             double weight = 1) const;
-  /// Points of a face of label `label` that do not carry it.
+  /// Points of a face of label `label` that carry another label (kUnlabeled ones carry none).
   static int mislabeled(const int* labels, std::size_t count, int label);
   /// The length with which the neighbour across edge p-q of the empty face a, b, c votes for
   /// its label (EmptyFaceFill), or -1 for no vote. A face the sampler does not see

@@ -107,13 +107,11 @@ void validate(const PointCloud& cloud) {
                      std::to_string(cloud.points.size()) + " points");
 }
 
-void check_unknown_label(const PointCloud& cloud, int unknown_label) {
-  const auto it = std::find(cloud.labels.begin(), cloud.labels.end(), unknown_label);
-  if (it != cloud.labels.end())
-    throw InputError("point " + std::to_string(it - cloud.labels.begin()) + " has label " +
-                     std::to_string(unknown_label) +
-                     ", the label of unknown faces: choose an unknown label (--unknown-label, "
-                     "unknown_label) that the cloud does not use");
+void check_some_labeled(const PointCloud& cloud, int unknown_label) {
+  if (std::all_of(cloud.labels.begin(), cloud.labels.end(), [&](int l) { return l == unknown_label; }))
+    throw InputError("every point has label " + std::to_string(unknown_label) +
+                     ", the unknown label: no point is labeled (--unknown-label, unknown_label, names the "
+                     "label of unlabeled points)");
 }
 
 BoundingBox bounding_box(const std::vector<Vec3>& points) {
