@@ -175,3 +175,45 @@ TEST(ClassTable, JsonEntriesMayListMaterials) {
     }
   }
 }
+
+TEST(ClassTable, AsprsNoiseAndNoMerges) {
+  EXPECT_EQ(ClassTable::asprs().noise_labels(), (std::vector<int>{7, 18}));
+  EXPECT_TRUE(ClassTable::asprs().class_map().empty()) << "3,4,5=4 is a choice, not the table's";
+  EXPECT_TRUE(ClassTable::sum().noise_labels().empty());
+  EXPECT_TRUE(ClassTable::named("generic").noise_labels().empty());
+}
+
+TEST(ClassTable, JsonEntriesMayBeNoiseOrMerge) {
+  const std::string path = testing::TempDir() + "semcollapse_roles.json";
+  {
+    std::ofstream out(path);
+    out << R"([{"id": 3, "name": "low", "color": [1, 2, 3], "merge": 4},
+               {"id": 4, "name": "vegetation", "color": [1, 2, 3]},
+               {"id": 5, "name": "high", "color": [1, 2, 3], "merge": 4, "noise": false},
+               {"id": 65, "name": "artefact", "color": [1, 2, 3], "noise": true},
+               {"id": 7, "name": "low point", "color": [1, 2, 3], "noise": true}])";
+  }
+  const ClassTable table = ClassTable::from_json(path);
+  EXPECT_EQ(table.noise_labels(), (std::vector<int>{7, 65}));
+  EXPECT_EQ(table.class_map(), (ClassMap{{3, 4}, {5, 4}}));
+  EXPECT_EQ(table.class_map(), parse_class_map("3,5=4"));
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"id": 3, "name": "a", "color": [1, 2, 3], "noise": 1})", "entry 0: noise must be true or false, got 1"},
+      {R"({"id": 3, "name": "a", "color": [1, 2, 3], "merge": "4"})", "entry 0: merge must be a 32-bit integer"},
+      {R"({"id": 3, "name": "a", "color": [1, 2, 3], "merge": 4, "noise": true})", "entry 0: a noise class is left out"},
+      {R"({"id": 3, "name": "a", "color": [1, 2, 3], "merge": 7}, {"id": 7, "name": "n", "color": [1, 2, 3], "noise": true})",
+       "entry 0: merge into 7, a noise class"},
+      {R"({"id": 3, "name": "a", "color": [1, 2, 3], "role": "noise"})", "entry 0: unknown key role"}};
+  for (const auto& [entries, message] : bad) {
+    {
+      std::ofstream out(path);
+      out << "[" << entries << "]";
+    }
+    try {
+      ClassTable::from_json(path);
+      ADD_FAILURE() << entries;
+    } catch (const InputError& error) {
+      EXPECT_EQ(std::string(error.what()).rfind(path + ": " + message, 0), 0u) << error.what();
+    }
+  }
+}

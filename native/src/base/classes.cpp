@@ -34,10 +34,11 @@ struct Row {
   int id;
   const char* name;
   std::array<std::uint8_t, 3> rgb;
+  bool noise;
 };
 
 constexpr Row kRows[] = {
-#define SEMCOLLAPSE_CLASS(table, id, name, r, g, b) {#table, id, name, {r, g, b}},
+#define SEMCOLLAPSE_CLASS(table, id, name, r, g, b, noise) {#table, id, name, {r, g, b}, noise},
 #include "base/classes.def"
 #undef SEMCOLLAPSE_CLASS
 };
@@ -45,7 +46,7 @@ constexpr Row kRows[] = {
 ClassTable standard(std::string_view table) {
   std::map<int, ClassInfo> classes;
   for (const Row& row : kRows)
-    if (row.table == table) classes.emplace(row.id, ClassInfo{row.name, row.rgb});
+    if (row.table == table) classes.emplace(row.id, ClassInfo{row.name, row.rgb, {}, row.noise});
   return ClassTable(std::move(classes));
 }
 
@@ -97,6 +98,20 @@ int ClassTable::add(const std::string& name) {
   const int id = top + 1;
   classes_.emplace(id, ClassInfo{name, generated_colour(id)});
   return id;
+}
+
+std::vector<int> ClassTable::noise_labels() const {
+  std::vector<int> labels;
+  for (const auto& [id, info] : classes_)
+    if (info.noise) labels.push_back(id);
+  return labels;
+}
+
+ClassMap ClassTable::class_map() const {
+  ClassMap map;
+  for (const auto& [id, info] : classes_)
+    if (info.merge_into) map.emplace(id, *info.merge_into);
+  return map;
 }
 
 bool ClassTable::insert(int id, ClassInfo info) { return classes_.emplace(id, std::move(info)).second; }

@@ -1,6 +1,7 @@
 // Class tables as JSON: a list of {"id": int, "name": str, "color": [r, g, b] or "#rrggbb",
-// optionally "materials": [str, ...]: material names of mesh files that mean the class}, the one
-// form a user passes to the command line, the Python package and the add-on.
+// optionally "materials": [str, ...]: material names of mesh files that mean the class, "noise":
+// bool: its points are left out of LAS and LAZ clouds, "merge": id: the class it is merged into
+// for a run}, the one form a user passes to the command line, the Python package and the add-on.
 #include <climits>
 #include <map>
 #include <set>
@@ -18,15 +19,17 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kKeys = {"id", "name", "color"};  // required; "materials" is optional
+const std::set<std::string> kKeys = {"id", "name", "color"};  // required
+const std::set<std::string> kOptionalKeys = {"materials", "noise", "merge"};
 
-int class_id(const json& value, const std::string& where) {
+/// The 32-bit integer `value` is; InputError saying that `key` must be one otherwise.
+int class_id(const json& value, const std::string& where, const char* key = "id") {
   if (value.is_number_integer()) {
     const auto id = value.get<long long>();
     if (id >= INT_MIN && id <= INT_MAX && !(value.is_number_unsigned() && value.get<unsigned long long>() > INT_MAX))
       return static_cast<int>(id);
   }
-  throw InputError(where + ": id must be a 32-bit integer, got " + value.dump());
+  throw InputError(where + ": " + key + " must be a 32-bit integer, got " + value.dump());
 }
 
 std::string class_name(const json& value, const std::string& where) {
@@ -80,20 +83,32 @@ std::string joined(const std::set<std::string>& names) {
   return text;
 }
 
+/// The roles of a class: "noise" (a boolean) and "merge" (a class id), never both.
+void class_roles(const json& entry, const std::string& where, ClassInfo& info) {
+  if (entry.contains("noise")) {
+    if (!entry["noise"].is_boolean()) throw InputError(where + ": noise must be true or false, got " + entry["noise"].dump());
+    info.noise = entry["noise"].get<bool>();
+  }
+  if (entry.contains("merge")) info.merge_into = class_id(entry["merge"], where, "merge");
+  if (info.noise && info.merge_into)
+    throw InputError(where + ": a noise class is left out, it cannot merge into another (noise and merge)");
+}
+
 std::pair<int, ClassInfo> class_entry(const json& entry, const std::string& where) {
   if (!entry.is_object()) throw InputError(where + ": expected an object with id, name and color, got " + entry.dump());
   std::set<std::string> missing = kKeys, unknown;
   for (const auto& [key, value] : entry.items()) {
     if (kKeys.count(key))
       missing.erase(key);
-    else if (key != "materials")
+    else if (!kOptionalKeys.count(key))
       unknown.insert(key);
   }
   if (!missing.empty()) throw InputError(where + ": missing " + joined(missing));
   if (!unknown.empty())
-    throw InputError(where + ": unknown key " + joined(unknown) + " (expected id, name, color, materials)");
+    throw InputError(where + ": unknown key " + joined(unknown) + " (expected id, name, color, materials, noise, merge)");
   ClassInfo info{class_name(entry["name"], where), class_colour(entry["color"], where)};
   if (entry.contains("materials")) info.materials = class_materials(entry["materials"], where);
+  class_roles(entry, where, info);
   return {class_id(entry["id"], where), std::move(info)};
 }
 
@@ -114,6 +129,12 @@ ClassTable ClassTable::from_json(const std::string& path) {
     auto [id, info] = class_entry(document[i], where);
     if (!classes.emplace(id, std::move(info)).second)
       throw InputError(where + ": id " + std::to_string(id) + " appears twice");
+  }
+  for (std::size_t i = 0; i < document.size(); ++i) {  // each entry is an object with an id by now
+    const auto into = classes.at(class_id(document[i]["id"], path)).merge_into;
+    if (into && classes.count(*into) && classes.at(*into).noise)
+      throw InputError(path + ": entry " + std::to_string(i) + ": merge into " + std::to_string(*into) +
+                       ", a noise class, whose points are left out");
   }
   return ClassTable(std::move(classes));
 }
