@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <set>
+#include <string>
 #include <type_traits>
 #include <variant>
 
@@ -29,6 +31,17 @@ std::string metric_text(const sc::Metrics& m, const sc::MetricInfo& info, bool j
         }
       },
       info.member);
+}
+
+/// "12 of noise classes 7 (10), 18 (2)".
+std::string noise_text(const std::map<int, std::size_t>& noise) {
+  std::size_t total = 0;
+  std::string classes;
+  for (const auto& [label, count] : noise) {
+    total += count;
+    classes += (classes.empty() ? "" : ", ") + std::to_string(label) + " (" + std::to_string(count) + ")";
+  }
+  return std::to_string(total) + " of noise classes " + classes;
 }
 
 }  // namespace
@@ -56,6 +69,7 @@ sc::PointCloud read_labeled_points(const std::string& path, const sc::PointReadO
               << classes.size() << " classes)";
     if (!cloud.instance_property.empty()) std::cout << ", instances from '" << cloud.instance_property << "'";
     if (cloud.withheld > 0) std::cout << "; " << cloud.withheld << " flagged withheld, left out";
+    if (!cloud.noise.empty()) std::cout << "; " << noise_text(cloud.noise) << ", left out";
     std::cout << "\n";
   }
   return cloud;

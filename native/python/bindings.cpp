@@ -127,6 +127,8 @@ void bind_classes(py::module_& m) {
             return py::make_tuple(info.name, py::make_tuple(info.rgb[0], info.rgb[1], info.rgb[2]));
           },
           py::arg("id"))
+      .def("noise_labels", &ClassTable::noise_labels)
+      .def("class_map", &ClassTable::class_map)
       .def("items", [](const ClassTable& t) {
         py::list items;
         for (const auto& [id, info] : t.classes())
@@ -266,8 +268,8 @@ void bind_io(py::module_& m) {
   m.def(
       "read_points",
       [](const std::string& path, const std::string& label_property, const std::string& instance_property,
-         const std::string& class_map) {
-        const PointReadOptions options{label_property, instance_property, parse_class_map(class_map)};
+         const std::string& class_map, const std::vector<int>& noise_labels) {
+        const PointReadOptions options{label_property, instance_property, parse_class_map(class_map), noise_labels};
         PointCloud cloud;
         {
           py::gil_scoped_release release;
@@ -280,9 +282,11 @@ void bind_io(py::module_& m) {
         d["label_property"] = cloud.label_property;
         d["instance_property"] = cloud.instance_property;
         d["withheld"] = cloud.withheld;
+        d["noise"] = cloud.noise;
         return d;
       },
-      py::arg("path"), py::arg("label_property"), py::arg("instance_property"), py::arg("class_map"));
+      py::arg("path"), py::arg("label_property"), py::arg("instance_property"), py::arg("class_map"),
+      py::arg("noise_labels"));
 
   m.def(
       "write_mesh",

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "semcollapse/errors.hpp"
@@ -581,6 +582,49 @@ TEST_F(LasRead, WithheldPointsAreLeftOutAndCounted) {
     const std::string all = write("all_withheld.las", las_bytes(spec, points));
     expect_input_error([&] { read_points(all); }, all, "all 3 points are flagged withheld");
   }
+}
+
+TEST_F(LasRead, NoisePointsAreLeftOutAndCountedBeforeTheClassMap) {
+  for (int format : {1, 6}) {
+    LasSpec spec;
+    spec.format = format;
+    const std::vector<LasPoint> points = {{0, 0, 0, 7}, {1, 0, 0, 2}, {2, 0, 0, 18}, {3, 0, 0, 18},
+                                          {4, 0, 0, 1}, {5, 0, 0, 3, true}};
+    const std::string path = write("noise.las", las_bytes(spec, points));
+    PointReadOptions options;
+    options.class_map = parse_class_map("2,7=1");
+    const PointCloud cloud = read_points(path, options);
+    EXPECT_EQ(cloud.labels, (std::vector<int>{1, 1})) << "7 left out, then 2 merged; 1 is a label";
+    EXPECT_EQ(cloud.points[0].x(), 0.01);
+    EXPECT_EQ(cloud.noise, (std::map<int, std::size_t>{{7, 1}, {18, 2}})) << format;
+    EXPECT_EQ(cloud.withheld, 1u) << "a withheld noise point counts as withheld";
+    options.class_map.clear();
+    options.noise_labels = {2};
+    EXPECT_EQ(read_points(path, options).labels, (std::vector<int>{7, 18, 18, 1}));
+    options.noise_labels = {1, 2, 7, 18};
+    expect_input_error([&] { read_points(path, options); }, path,
+                       "all 6 points are left out: 5 of noise classes (1, 2, 7, 18), 1 flagged withheld");
+  }
+  LasSpec spec;
+  spec.format = 6;  // a class byte of its own: IGN's 65
+  const std::string ign = write("ign.las", las_bytes(spec, {{0, 0, 0, 65}, {1, 0, 0, 6}, {2, 0, 0, 65}}));
+  PointReadOptions options;
+  options.noise_labels = {7, 18, 65};
+  const PointCloud cloud = read_points(ign, options);
+  EXPECT_EQ(cloud.labels, (std::vector<int>{6}));
+  EXPECT_EQ(cloud.noise, (std::map<int, std::size_t>{{65, 2}}));
+  EXPECT_EQ(read_points(ign).labels, (std::vector<int>{65, 6, 65})) << "65 is no ASPRS noise";
+  const std::string all = write("all_noise.las", las_bytes(spec, {{0, 0, 0, 7}, {1, 0, 0, 18}}));
+  expect_input_error([&] { read_points(all); }, all, "all 2 points are left out: 2 of noise classes (7, 18)");
+}
+
+TEST_F(LasRead, PlyCloudsKeepEveryLabel) {
+  const std::string path = write("noise.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                              "property float y\nproperty float z\nproperty int label\nend_header\n"
+                                              "0 0 0 7\n1 0 0 18\n2 0 0 2\n");
+  const PointCloud cloud = read_points(path);
+  EXPECT_EQ(cloud.labels, (std::vector<int>{7, 18, 2}));
+  EXPECT_TRUE(cloud.noise.empty());
 }
 
 TEST_F(LasRead, HonoursRecordLengthAndPointDataOffset) {

@@ -4,6 +4,7 @@
 // are those seeds cut or altered byte by byte.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -194,7 +195,8 @@ TEST(LazRead, CompressionBitsWithoutTheLaszipRecord) {
   }
 }
 
-// The real tiles (../shared/datasets/real/README.md): their class counts.
+// The real tiles (../shared/datasets/real/README.md): their class counts; the ASPRS noise (7, 18)
+// left out by default, IGN's artefacts (65) when a table says they are noise.
 TEST(LazRead, RealTiles) {
   const std::map<std::string, std::map<int, std::size_t>> tiles = {
       {"ign_stbarth_100m.laz", {{1, 114784}, {2, 30825}, {5, 49196}, {6, 54277}, {7, 38}}},
@@ -204,9 +206,18 @@ TEST(LazRead, RealTiles) {
   if (!fs::is_directory(real_data)) GTEST_SKIP() << "no real data at " << real_data;
   for (const auto& [name, expected] : tiles) {
     if (!fs::exists(real_data / name)) GTEST_SKIP() << "missing " << real_data / name;
-    const PointCloud cloud = read_points((real_data / name).string());
-    std::map<int, std::size_t> counts;
-    for (const int label : cloud.labels) ++counts[label];
-    EXPECT_EQ(counts, expected) << name;
+    const std::string path = (real_data / name).string();
+    for (const std::vector<int>& noise : {std::vector<int>{}, std::vector<int>{7, 18}, std::vector<int>{7, 18, 65}}) {
+      PointReadOptions options;
+      options.noise_labels = noise;
+      const PointCloud cloud = read_points(path, options);
+      std::map<int, std::size_t> counts, left_out;
+      for (const int label : cloud.labels) ++counts[label];
+      for (const auto& [label, count] : expected)
+        if (std::find(noise.begin(), noise.end(), label) != noise.end()) left_out[label] = count;
+      EXPECT_EQ(cloud.noise, left_out) << name;
+      for (const auto& [label, count] : left_out) counts[label] = count;
+      EXPECT_EQ(counts, expected) << name << ": what is not noise is kept";
+    }
   }
 }

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Any
+from typing import Any, Iterable
 
 import numpy as np
 import numpy.typing as npt
@@ -140,6 +140,13 @@ def integer(name: str, value: Any, minimum: int, maximum: int = int(_INT32.max))
     if not minimum <= number <= maximum:
         raise ValueError(f"{name}: expected an integer in [{minimum}, {maximum}], got {number}")
     return number
+
+
+def labels(name: str, values: Iterable[Any]) -> list[int]:
+    """A sequence of 32-bit integer labels as a list (a string is not one)."""
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise TypeError(f"{name}: expected a sequence of integer labels, got {values!r}")
+    return [integer(name, value, int(_INT32.min)) for value in values]
 
 
 def real(name: str, value: Any) -> float:

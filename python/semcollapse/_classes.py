@@ -83,7 +83,8 @@ class ClassTable:
 
     @classmethod
     def from_json(cls, path: str | os.PathLike[str]) -> ClassTable:
-        """Reads a JSON list of {"id": int, "name": str, "color": [r, g, b] or "#rrggbb"}.
+        """Reads a JSON list of {"id": int, "name": str, "color": [r, g, b] or "#rrggbb"}, optionally
+        with "materials": [str, ...], "noise": bool (noise_labels()) and "merge": id (class_map()).
 
         Raises OSError when the file cannot be read and ValueError, naming the file and
         the entry, for anything else wrong (syntax, missing or unknown keys, duplicate ids).
@@ -108,6 +109,14 @@ class ClassTable:
     def lookup(self, id: int) -> tuple[str, RGB]:
         """(name, (r, g, b)) of a class id."""
         return self._native.lookup(id)
+
+    def noise_labels(self) -> tuple[int, ...]:
+        """The classes marked noise, whose LAS and LAZ points read_points() leaves out (ASPRS: 7, 18)."""
+        return tuple(self._native.noise_labels())
+
+    def class_map(self) -> dict[int, int]:
+        """The merges the table's classes name ("merge" in a JSON table): class -> the class it joins."""
+        return dict(self._native.class_map())
 
     def items(self) -> list[tuple[int, str, RGB]]:
         """(id, name, (r, g, b)) of every class the table names, by increasing id."""

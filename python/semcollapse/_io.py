@@ -6,7 +6,7 @@ from __future__ import annotations
 import errno
 import os
 from dataclasses import dataclass, field
-from typing import Any, Union
+from typing import Any, Iterable, Union
 
 from . import _arrays, _core
 from ._arrays import FloatArray, IntArray, ShareArray
@@ -62,6 +62,8 @@ class PointCloud(Record):
     """The file's property the instances were read from, or None."""
     withheld: int = 0
     """Points the file flags withheld (LAS, LAZ), left out: the LAS specification's deleted points."""
+    noise: dict[int, int] = field(default_factory=dict)
+    """Points of noise classes (LAS, LAZ) left out: class -> count."""
 
 
 def _existing(path: PathLike) -> str:
@@ -106,18 +108,25 @@ def read_mesh(path: PathLike, classes: ClassTable | None = None) -> Mesh:
 
 
 def read_points(path: PathLike, label_property: str | None = None,
-                instance_property: str | None = None, class_map: str | None = None) -> PointCloud:
+                instance_property: str | None = None, class_map: str | None = None,
+                noise_labels: Iterable[int] | None = None) -> PointCloud:
     """Reads a labeled point cloud from PLY, LAS 1.0-1.4 or LAZ (COPC too), recognised by content.
 
     All through the native readers the command line uses (LAZ decompressed by the
     LASzip code built into them). LAS and LAZ hold labels in ``classification`` and
-    no instances.
+    no instances; their points flagged withheld, and those of the classes in
+    noise_labels (default: the noise of ClassTable.asprs(), 7 and 18; a table's
+    noise_labels() for another), are left out and counted (PointCloud.withheld,
+    PointCloud.noise). A PLY cloud keeps every point.
     label_property / instance_property name the properties to use; None picks a
     common name (instances are then optional). class_map merges classes as the labels
-    are read: "A,B,...=C", several joined by ';' ("3,4,5=4": ASPRS low, medium and high
-    vegetation as one). FileNotFoundError for a missing file, ValueError for a bad one.
+    are read, after the noise is left out: "A,B,...=C", several joined by ';' ("3,4,5=4":
+    ASPRS low, medium and high vegetation as one). FileNotFoundError for a missing file,
+    ValueError for a bad one (a LAS file that leaves no point too).
     """
-    cloud = _core.read_points(_existing(path), label_property or "", instance_property or "", class_map or "")
+    noise = ClassTable.asprs().noise_labels() if noise_labels is None else _arrays.labels("noise_labels", noise_labels)
+    cloud = _core.read_points(_existing(path), label_property or "", instance_property or "", class_map or "",
+                              list(noise))
     cloud["instance_property"] = cloud["instance_property"] or None
     return PointCloud(**cloud)
 

@@ -53,16 +53,20 @@ class MappedPoints:
     _flags: npt.NDArray[np.integer] | None = None
     _withheld_bit: int = 0
     """LAS: the byte holding the withheld flag, and its bit."""
+    _noise: tuple[int, ...] = ()
+    """LAS: the classes left out as noise."""
 
-    def withheld(self, start: int, stop: int) -> npt.NDArray[np.bool_]:
-        """Of points [start, stop): flagged withheld (LAS), which the core's reader leaves out."""
+    def left_out(self, start: int, stop: int) -> npt.NDArray[np.bool_]:
+        """Of points [start, stop): flagged withheld or of a noise class (LAS), which the core's reader
+        leaves out."""
         if self._flags is None:
             return np.zeros(stop - start, bool)
-        return (self._flags[start:stop] & self._withheld_bit) != 0
+        withheld = (self._flags[start:stop] & self._withheld_bit) != 0
+        return withheld | np.isin(self._labels[start:stop] & self._label_mask, self._noise)
 
     def kept(self) -> npt.NDArray[np.int64]:
-        """The indices of the points not withheld: the cloud read_points() gives."""
-        return np.flatnonzero(~self.withheld(0, self.count))
+        """The indices of the points not left out: the cloud read_points() gives."""
+        return np.flatnonzero(~self.left_out(0, self.count))
 
     def labels(self, index: npt.NDArray[np.integer]) -> npt.NDArray[np.int32]:
         return (self._labels[index].astype(np.int64) & self._label_mask).astype(np.int32)
@@ -186,12 +190,14 @@ def _xyz_view(vertex: np.memmap) -> npt.NDArray[np.floating]:
     return np.column_stack([vertex["x"], vertex["y"], vertex["z"]]).astype(np.float64)
 
 
-def map_points(path: str) -> MappedPoints:
-    """A labeled point cloud: binary PLY (label and instance as the core's reader names them) or LAS 1.0-1.4."""
+def map_points(path: str, noise_labels: tuple[int, ...] = tuple(_core.ClassTable.asprs().noise_labels())
+               ) -> MappedPoints:
+    """A labeled point cloud: binary PLY (label and instance as the core's reader names them) or LAS 1.0-1.4,
+    whose points of the noise_labels classes are left out as read_points() leaves them out."""
     with open(path, "rb") as f:
         magic = f.read(4)
     if magic == b"LASF":
-        return _map_las(path)
+        return _map_las(path, noise_labels)
     vertex = _ply_elements(path).get("vertex")
     if vertex is None or not {"x", "y", "z"} <= set(vertex.dtype.names):
         raise _fail(path, "points need a vertex element with x, y, z")
@@ -207,7 +213,7 @@ def map_points(path: str) -> MappedPoints:
 _LAS_RECORD_LENGTHS = (20, 28, 26, 34, 57, 63, 30, 36, 38, 59, 67)
 
 
-def _map_las(path: str) -> MappedPoints:
+def _map_las(path: str, noise_labels: tuple[int, ...]) -> MappedPoints:
     """Uncompressed LAS: coordinates as the file's scaled int32, classification as its byte."""
     size = os.path.getsize(path)
     header = np.fromfile(path, np.uint8, min(size, 375))
@@ -245,4 +251,5 @@ def _map_las(path: str) -> MappedPoints:
     records = np.memmap(path, dtype, "r", data, (count,))
     return MappedPoints(count=count, _labels=records["c"], _instances=None, _x=records["x"], _y=records["y"],
                         _z=records["z"], _scale=scale, _offset=offset, _label_mask=0x1F if fmt <= 5 else 0xFF,
-                        _flags=records["f" if fmt > 5 else "c"], _withheld_bit=0x80 if fmt <= 5 else 0x04)
+                        _flags=records["f" if fmt > 5 else "c"], _withheld_bit=0x80 if fmt <= 5 else 0x04,
+                        _noise=tuple(noise_labels))

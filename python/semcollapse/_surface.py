@@ -8,6 +8,8 @@ from typing import Any, Iterable
 from . import _arrays, _core
 from ._io import Mesh, PointCloud
 
+_ASPRS_NOISE = tuple(_core.ClassTable.asprs().noise_labels())
+
 
 def _positive(name: str, value: Any, *, infinite: bool = False) -> float:
     number = _arrays.real(name, value)
@@ -16,14 +18,8 @@ def _positive(name: str, value: Any, *, infinite: bool = False) -> float:
     return number
 
 
-def _labels(name: str, values: Iterable[Any]) -> list[int]:
-    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
-        raise TypeError(f"{name}: expected a sequence of integer labels, got {values!r}")
-    return [_arrays.integer(name, value, -2**31) for value in values]
-
-
 def mesh_from_points(points: Any, labels: Any, *, cell: float = 0.5, max_edge_cells: float = 4.0,
-                     excluded_labels: Iterable[int] = (7, 18)) -> Mesh:
+                     excluded_labels: Iterable[int] = _ASPRS_NOISE) -> Mesh:
     """A 2.5D first-surface TIN of a classified cloud (LiDAR comes without a mesh).
 
     The highest point of each cell x cell grid cell in x/y (ties: the first) is a vertex,
@@ -41,7 +37,7 @@ def mesh_from_points(points: Any, labels: Any, *, cell: float = 0.5, max_edge_ce
     labels = _arrays.per_item("labels", labels, len(points), "point")
     cell = _positive("cell", cell)
     max_edge_cells = _positive("max_edge_cells", max_edge_cells, infinite=True)
-    excluded = _labels("excluded_labels", excluded_labels)
+    excluded = _arrays.labels("excluded_labels", excluded_labels)
     return Mesh(**_core.mesh_from_points(points, labels, cell, max_edge_cells, excluded))
 
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Iterable
 
 import numpy as np
 
@@ -69,11 +69,13 @@ def simplify_tiled(mesh_path: PathLike, points_path: PathLike, out_path: PathLik
                    target_ratio: float | None = None, target_edges: int | None = None, halo: float = 3.0,
                    params: Params | None = None, client: Any = None, workers: int | None = None,
                    progress: Progress | None = None, tiles_dir: PathLike | None = None,
-                   classes: ClassTable | None = None, metrics: bool = False) -> TiledResult:
+                   classes: ClassTable | None = None, metrics: bool = False,
+                   noise_labels: Iterable[int] | None = None) -> TiledResult:
     """Simplifies a mesh of any size in tiles of tile_size metres and writes one welded mesh to out_path.
 
     mesh_path is a binary PLY triangle mesh and points_path a binary PLY or LAS labeled
-    cloud; both are memory-mapped, and each tile task receives only its own faces and
+    cloud (its withheld points and those of the noise_labels classes left out, as
+    read_points() leaves them out: by default ASPRS 7 and 18); both are memory-mapped, and each tile task receives only its own faces and
     points, and a halo: the faces within `halo` metres around the tile, all locked, with
     their points. Points near a cut are then associated with the faces they are nearest
     to and see their neighbours across it, while only the tile's faces change and keep
@@ -94,7 +96,8 @@ def simplify_tiled(mesh_path: PathLike, points_path: PathLike, out_path: PathLik
     """
     start = time.perf_counter()
     mesh, points, run, share = check_inputs(mesh_path, points_path, out_path, tile_size=tile_size, halo=halo,
-                                            target_ratio=target_ratio, target_edges=target_edges, params=params)
+                                            target_ratio=target_ratio, target_edges=target_edges, params=params,
+                                            noise_labels=noise_labels)
     final, first_grid, stats = _two_passes(mesh, points, dict(run.as_dict(), target_edges=0), share, tile_size,
                                            halo, client, workers, progress)
     seconds = time.perf_counter() - start

@@ -131,10 +131,10 @@ class _Sorted:
 
 
 def _point_cells(points: MappedPoints, cell_of: _Grid | _Bands) -> npt.NDArray[np.int64]:
-    """Each point's cell; -1 (no cell) for a withheld one, which no tile takes."""
+    """Each point's cell; -1 (no cell) for a withheld or noise one, which no tile takes."""
     cells = np.empty(points.count, np.int64)
     for part in _chunks(points.count):
-        cells[part] = np.where(points.withheld(part.start, part.stop), -1, cell_of(points.xy(part.start, part.stop)))
+        cells[part] = np.where(points.left_out(part.start, part.stop), -1, cell_of(points.xy(part.start, part.stop)))
     return cells
 
 

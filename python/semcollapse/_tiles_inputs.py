@@ -4,7 +4,7 @@ before it starts a cluster)."""
 from __future__ import annotations
 
 import os
-from typing import Any
+from typing import Any, Iterable
 
 import numpy as np
 
@@ -40,10 +40,11 @@ def _share(target_ratio: Any, target_edges: Any, input_faces: int) -> float:
 
 
 def check_inputs(mesh_path: PathLike, points_path: PathLike, out_path: PathLike, *, tile_size: float, halo: float,
-                 target_ratio: float | None, target_edges: int | None, params: Params | None
-                 ) -> tuple[MappedMesh, MappedPoints, Params, float]:
+                 target_ratio: float | None, target_edges: int | None, params: Params | None,
+                 noise_labels: Iterable[int] | None = None) -> tuple[MappedMesh, MappedPoints, Params, float]:
     """simplify_tiled()'s checks of its input (the command line makes them before starting a cluster):
-    the mapped mesh and points, the parameters of every tile and the share of faces kept."""
+    the mapped mesh and points (LAS: without the noise_labels classes, by default ASPRS 7 and 18),
+    the parameters of every tile and the share of faces kept."""
     mesh_path, points_path, out_path = os.fspath(mesh_path), os.fspath(points_path), os.fspath(out_path)
     for path in (mesh_path, points_path):
         if not os.path.isfile(path):
@@ -59,7 +60,8 @@ def check_inputs(mesh_path: PathLike, points_path: PathLike, out_path: PathLike,
     run = Params() if params is None else params.copy()
     run.threads = 1
     mesh = map_mesh(mesh_path)
-    points = map_points(points_path)
+    points = map_points(points_path) if noise_labels is None else \
+        map_points(points_path, tuple(_arrays.labels("noise_labels", noise_labels)))
     _check_faces(mesh, mesh_path)
     if points.count == 0:
         raise ValueError(f"{points_path}: the point cloud is empty")

@@ -54,7 +54,9 @@ def test_mesh_of_a_las_cloud(semcollapse, las_terrain, tmp_path):
     out = tmp_path / "tin.ply"
     run = semcollapse("mesh", path, "-o", out)
     assert run.returncode == 0, run.stderr
-    assert re.search(r"^excluded: 20 points \(labels 7,18\)$", run.stdout, re.M), run.stdout
+    # LAS: the noise is left out on reading, none is left to exclude.
+    assert re.search(r"; 20 of noise classes 7 \(10\), 18 \(10\), left out$", run.stdout, re.M), run.stdout
+    assert re.search(r"^excluded: 0 points \(labels 7,18\)$", run.stdout, re.M), run.stdout
     faces = read_ply(out)["face"]
     assert re.search(rf"^output: +\d+ vertices, {len(faces)} faces -> ", run.stdout, re.M), run.stdout
     vertices = vertices_of(out)
@@ -73,11 +75,18 @@ def test_cell_and_quiet(semcollapse, las_terrain, tmp_path):
     assert len(vertices_of(out)) <= 20 * 15 + 36
 
 
-def test_exclude_none_lets_the_noise_in(semcollapse, las_terrain, tmp_path):
-    path, _, _ = las_terrain
+def test_exclude_none_lets_the_noise_of_a_ply_cloud_in(semcollapse, las_terrain, tmp_path):
+    points, labels = terrain()
+    cloud = write_ply(tmp_path / "points.ply", points, vertex_properties={"classification": labels})
     out = tmp_path / "noisy.ply"
-    assert semcollapse("mesh", path, "-o", out, "--exclude", "none", "--quiet").returncode == 0
+    run = semcollapse("mesh", cloud, "-o", out, "--exclude", "none")
+    assert run.returncode == 0 and "noise" not in run.stdout, run.stderr  # a PLY cloud keeps every point
+    assert re.search(r"^excluded: 0 points \(labels none\)$", run.stdout, re.M), run.stdout
     assert vertices_of(out)[:, 2].max() > 300
+    # A LAS cloud's noise is gone on reading.
+    las = las_terrain[0]
+    assert semcollapse("mesh", las, "-o", out, "--exclude", "none", "--quiet").returncode == 0
+    assert vertices_of(out)[:, 2].max() < 70
 
 
 def test_mesh_of_a_ply_cloud(semcollapse, tmp_path):

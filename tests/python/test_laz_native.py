@@ -14,7 +14,7 @@ pytest.importorskip("lazrs")
 # (point format, LAS version): LASzip's pointwise coder (formats 0-5) and its layered one (6-10).
 FORMATS = [(1, "1.2"), (3, "1.2"), (1, "1.4"), (3, "1.4"), (6, "1.4"), (8, "1.4")]
 
-# The real LAZ tiles and their class counts (../shared/datasets/real/README.md).
+# The real LAZ tiles and their class counts (../shared/datasets/real/README.md), noise included.
 REAL_TILES = {
     "ign_stbarth_100m.laz": {1: 114_784, 2: 30_825, 5: 49_196, 6: 54_277, 7: 38},
     "ign_building_50m.laz": {1: 2_430, 2: 33_888, 3: 17_836, 4: 5_179, 5: 60_410, 6: 17_636},
@@ -37,10 +37,13 @@ def write_las(path, points, labels, point_format=6, version="1.4", flags=None):
     return path
 
 
+ASPRS_NOISE = (7, 18)
+
+
 def laspy_points(path):
-    """The points laspy reads, but those flagged withheld."""
+    """The points laspy reads, but those flagged withheld and those of the ASPRS noise classes."""
     las = laspy.read(str(path), laz_backend=laspy.LazBackend.Lazrs)
-    kept = ~np.asarray(las.withheld, bool)
+    kept = ~np.asarray(las.withheld, bool) & ~np.isin(np.asarray(las.classification), ASPRS_NOISE)
     points = np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)])
     return points[kept], np.asarray(las.classification)[kept]
 
@@ -64,9 +67,12 @@ def test_laz_reads_as_its_las_and_as_laspy(tmp_path, point_format, version):
     reference_points, reference_labels = laspy_points(laz)
     np.testing.assert_array_equal(from_laz.points, reference_points)
     np.testing.assert_array_equal(from_laz.labels, reference_labels)
-    np.testing.assert_array_equal(from_laz.labels, labels[flags])  # the flags stay out of the labels
-    # Withheld points (~flags) are left out, and counted.
+    noise = np.isin(labels, ASPRS_NOISE)
+    np.testing.assert_array_equal(from_laz.labels, labels[flags & ~noise])  # the flags stay out of the labels
+    # Withheld points (~flags) are left out, and counted; so are the kept points of noise classes.
     assert from_laz.withheld == from_las.withheld == np.count_nonzero(~flags) > 0
+    assert from_laz.noise == from_las.noise == {c: np.count_nonzero(flags & (labels == c)) for c in ASPRS_NOISE}
+    assert all(from_laz.noise.values())
     assert (from_laz.label_property, from_laz.instances, from_laz.instance_property) == ("classification", None, None)
 
 
@@ -130,7 +136,9 @@ def test_real_tiles_read_as_laspy_reads_them(datasets, name):
         pytest.skip(f"{path} is absent")
     cloud = sc.read_points(path)
     labels, counts = np.unique(cloud.labels, return_counts=True)
-    assert dict(zip(labels.tolist(), counts.tolist())) == REAL_TILES[name]
+    expected = REAL_TILES[name]
+    assert dict(zip(labels.tolist(), counts.tolist())) == {c: n for c, n in expected.items() if c not in ASPRS_NOISE}
+    assert cloud.noise == {c: n for c, n in expected.items() if c in ASPRS_NOISE}
     reference_points, reference_labels = laspy_points(path)
     np.testing.assert_array_equal(cloud.points, reference_points)  # bit-exact doubles
     np.testing.assert_array_equal(cloud.labels, reference_labels)

@@ -11,6 +11,7 @@ from distributed import Client
 
 import semcollapse as sc
 from semcollapse._mapped import map_mesh, map_points
+from semcollapse._tiles_grid import _Grid, _point_cells
 from semcollapse._tiles_job import _run_tile, _TileJob
 from semcollapse._tiles_pass import _clashing_tiles
 from semcollapse._tiles_weld import _fans, _TilePiece, _weld
@@ -95,11 +96,21 @@ def test_mapped_las_matches_the_core_reader(tmp_path):
                                    int(c) | (0xC0 if w else 0x40), 0, 0, 0) for p, c, w in zip(xyz, classes, withheld))
     path = tmp_path / "cloud.las"
     path.write_bytes(header + records)
-    mapped, core = map_points(str(path)), sc.read_points(path)
-    kept = mapped.kept()
-    assert np.array_equal(kept, np.flatnonzero(~withheld)) and core.withheld == 50
-    assert np.array_equal(mapped.xyz(kept), core.points)
-    assert np.array_equal(mapped.labels(kept), classes[~withheld]) and np.array_equal(core.labels, classes[~withheld])
+    # And both leave out the points of noise classes: ASPRS 7 and 18 by default, or those named.
+    for noise_labels in [(7, 18), (3, 31)]:
+        mapped, core = map_points(str(path), noise_labels), sc.read_points(path, noise_labels=noise_labels)
+        if noise_labels == (7, 18):
+            assert np.array_equal(map_points(str(path)).kept(), mapped.kept())
+            assert np.array_equal(sc.read_points(path).labels, core.labels)
+        noise = np.isin(classes, noise_labels)
+        kept = mapped.kept()
+        assert np.array_equal(kept, np.flatnonzero(~withheld & ~noise)) and core.withheld == 50
+        assert core.noise == {c: np.count_nonzero(~withheld & (classes == c)) for c in noise_labels}
+        assert all(core.noise.values())
+        assert np.array_equal(mapped.xyz(kept), core.points)
+        assert np.array_equal(mapped.labels(kept), core.labels) and np.array_equal(core.labels, classes[kept])
+        cells = _point_cells(mapped, _Grid.over(xyz.min(axis=0), xyz.max(axis=0), 20.0, 0.0))
+        assert np.array_equal(np.flatnonzero(cells >= 0), kept)  # no tile takes a point left out
 
 
 def test_ascii_ply_is_refused_with_a_clear_message(tmp_path):

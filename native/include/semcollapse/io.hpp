@@ -16,6 +16,9 @@ struct PointReadOptions {
   std::string label_property;     ///< empty: auto-detect a common name
   std::string instance_property;  ///< empty: auto-detect, none when nothing matches
   ClassMap class_map;             ///< classes merged as the labels are read (parse_class_map)
+  /// LAS and LAZ (ASPRS classes): points of these classes are left out, counted in
+  /// PointCloud::noise, before the class map applies. Other formats keep every label.
+  std::vector<int> noise_labels = ClassTable::asprs().noise_labels();
 };
 
 /// The point properties read as labels (and as instances) when none is named, by priority,
@@ -65,7 +68,8 @@ Mesh read_mesh(const std::string& path, const MeshReadOptions& options = {}, Mes
 
 /// Labeled point cloud from PLY (vertex element), LAS 1.0-1.4 or LAZ (COPC too; a LAS file whose
 /// point format has a compression bit, decompressed by the vendored LASzip), by content, not
-/// extension. LAS and LAZ: labels from the classification, no instances.
+/// extension. LAS and LAZ: labels from the classification, no instances; points flagged withheld
+/// and points of the noise classes left out. InputError naming the file when that leaves none.
 PointCloud read_points(const std::string& path, const PointReadOptions& options = {});
 
 /// read_mesh and read_points on a file's whole content `bytes` (`path` names it in messages and

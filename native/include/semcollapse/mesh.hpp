@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,8 @@ struct PointCloud {
   std::string instance_property;  ///< empty when there are no instances
   /// Points the file flags withheld (LAS, LAZ), left out: the LAS specification's deleted points.
   std::size_t withheld = 0;
+  /// Points of noise classes (LAS, LAZ: PointReadOptions::noise_labels) left out: class -> count.
+  std::map<int, std::size_t> noise;
 };
 
 /// Largest coordinate magnitude accepted. Far below overflow on purpose: squared

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "classes.hpp"
 #include "mesh.hpp"
 
 namespace semcollapse {
@@ -19,8 +20,9 @@ struct TinOptions {
   /// of neighbouring cells (at most 2 sqrt(2) = 2.83 cells long) and over a missing cell
   /// (about 3 cells) stay. Infinity keeps every triangle.
   double max_edge_cells = 4;
-  /// Labels of points that never build the surface: ASPRS 7 (low noise) and 18 (high noise).
-  std::vector<int> excluded_labels = {7, 18};
+  /// Labels of points that never build the surface: the ASPRS noise, 7 (low noise) and 18 (high
+  /// noise). A LAS or LAZ cloud has none left when read (PointReadOptions::noise_labels).
+  std::vector<int> excluded_labels = ClassTable::asprs().noise_labels();
 };
 
 /// The first surface of `cloud`: the highest point of each `cell` x `cell` grid cell

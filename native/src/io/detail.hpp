@@ -229,11 +229,15 @@ LasLayout parse_las_header(const std::string& path, const std::string& bytes);
 PointCloud start_las_cloud(const std::string& path, const LasLayout& layout, const PointReadOptions& options,
                            std::size_t reserve);
 
+/// Which LAS classes (0-255) are noise: the options' noise labels.
+using NoiseMask = std::array<bool, 256>;
+NoiseMask noise_mask(const PointReadOptions& options);
+
 /// Appends a point: the record's integer X, Y, Z scaled and offset, labeled with the class in
 /// its classification byte (formats 0-5: the low 5 bits; the top 3 are flags); a point flagged
-/// withheld is counted in cloud.withheld instead.
-void add_las_point(PointCloud& cloud, const LasLayout& layout, const std::array<std::int32_t, 3>& xyz,
-                   std::uint8_t classification, bool withheld);
+/// withheld is counted in cloud.withheld instead, a point of a noise class in cloud.noise.
+void add_las_point(PointCloud& cloud, const LasLayout& layout, const NoiseMask& noise,
+                   const std::array<std::int32_t, 3>& xyz, std::uint8_t classification, bool withheld);
 
 /// Points of a LAZ file whose whole content is `bytes`, decompressed with the vendored LASzip.
 PointCloud read_laz_points(const std::string& path, const std::string& bytes, const PointReadOptions& options);

@@ -95,18 +95,30 @@ PointCloud start_las_cloud(const std::string& path, const LasLayout& layout, con
   return cloud;
 }
 
-void add_las_point(PointCloud& cloud, const LasLayout& layout, const std::array<std::int32_t, 3>& xyz,
-                   std::uint8_t classification, bool withheld) {
+NoiseMask noise_mask(const PointReadOptions& options) {
+  NoiseMask mask{};
+  for (const int label : options.noise_labels)
+    if (label >= 0 && label < static_cast<int>(mask.size())) mask[label] = true;  // others no LAS class
+  return mask;
+}
+
+void add_las_point(PointCloud& cloud, const LasLayout& layout, const NoiseMask& noise,
+                   const std::array<std::int32_t, 3>& xyz, std::uint8_t classification, bool withheld) {
   if (withheld) {
     ++cloud.withheld;
+    return;
+  }
+  // Formats 0-5 keep flags (synthetic, key-point, withheld) in the top 3 bits of the
+  // classification byte; formats 6-10 give the class a byte of its own.
+  const int label = layout.format <= 5 ? classification & 0x1F : classification;
+  if (noise[label]) {
+    ++cloud.noise[label];
     return;
   }
   Vec3 p;
   for (int axis = 0; axis < 3; ++axis) p[axis] = xyz[axis] * layout.scale[axis] + layout.offset[axis];
   cloud.points.push_back(p);
-  // Formats 0-5 keep flags (synthetic, key-point, withheld) in the top 3 bits of the
-  // classification byte; formats 6-10 give the class a byte of its own.
-  cloud.labels.push_back(layout.format <= 5 ? classification & 0x1F : classification);
+  cloud.labels.push_back(label);
 }
 
 PointCloud read_las_points(const std::string& path, const std::string& bytes,
@@ -118,11 +130,12 @@ PointCloud read_las_points(const std::string& path, const std::string& bytes,
   // The withheld flag: bit 7 of the classification byte (formats 0-5), or bit 2 of the
   // classification flags byte before the class (formats 6-10).
   const std::uint8_t withheld_bit = layout.format <= 5 ? 0x80 : 0x04;
+  const NoiseMask noise = noise_mask(options);
   for (std::uint64_t i = 0; i < layout.count; ++i) {
     const char* record = bytes.data() + layout.data_offset + i * layout.record_length;
     const std::array<std::int32_t, 3> xyz = {field<std::int32_t>(record), field<std::int32_t>(record + 4),
                                              field<std::int32_t>(record + 8)};
-    add_las_point(cloud, layout, xyz, field<std::uint8_t>(record + class_at),
+    add_las_point(cloud, layout, noise, xyz, field<std::uint8_t>(record + class_at),
                   (field<std::uint8_t>(record + 15) & withheld_bit) != 0);
   }
   return cloud;

@@ -232,7 +232,7 @@ std::vector<U8*> item_pointers(const LASzip& laszip, laszip_point& point, std::v
 }
 
 /// The points, decompressed: positions, classes and flags only (layered compression skips the rest).
-void decode(const Reader& r, const LASzip& laszip, PointCloud& cloud) {
+void decode(const Reader& r, const LASzip& laszip, const NoiseMask& noise, PointCloud& cloud) {
   const U32 selective = laszip.compressor == LASZIP_COMPRESSOR_LAYERED_CHUNKED
                             ? LASZIP_DECOMPRESS_SELECTIVE_CHANNEL_RETURNS_XY | LASZIP_DECOMPRESS_SELECTIVE_Z |
                                   LASZIP_DECOMPRESS_SELECTIVE_CLASSIFICATION | LASZIP_DECOMPRESS_SELECTIVE_FLAGS
@@ -255,7 +255,7 @@ void decode(const Reader& r, const LASzip& laszip, PointCloud& cloud) {
   };
   for (std::uint64_t i = 0; i < r.layout.count; ++i) {
     if (!reader.read(items.data())) throw failed(i);  // it catches what its decoders throw
-    add_las_point(cloud, r.layout, {point.X, point.Y, point.Z},
+    add_las_point(cloud, r.layout, noise, {point.X, point.Y, point.Z},
                   legacy ? point.classification : point.extended_classification,
                   point.withheld_flag != 0);  // both decoders set it, for formats 6-10 too
   }
@@ -277,7 +277,7 @@ PointCloud read_laz_points(const std::string& path, const std::string& bytes, co
   // Room for as many points as the data could hold at 256 a byte (1M identical points take 8 KB):
   // a header's count alone gets no memory.
   PointCloud cloud = start_las_cloud(path, layout, options, (bytes.size() - layout.data_offset) * 256);
-  decode(reader, *laszip, cloud);
+  decode(reader, *laszip, noise_mask(options), cloud);
   return cloud;
 }
 

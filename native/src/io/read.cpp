@@ -236,13 +236,28 @@ PointCloud read_points_as_stored(const std::string& path, const std::string& byt
   throw InputError(path + ": neither a PLY nor a LAS file");
 }
 
+/// A LAS or LAZ file whose every point was left out: how many, and why.
+InputError nothing_kept(const std::string& path, const PointCloud& cloud) {
+  const std::string withheld = "flagged withheld (the LAS specification's deleted points)";
+  if (cloud.noise.empty())
+    return InputError(path + ": all " + std::to_string(cloud.withheld) + " points are " + withheld);
+  std::size_t noise = 0;
+  std::string classes;
+  for (const auto& [label, count] : cloud.noise) {
+    noise += count;
+    classes += (classes.empty() ? "" : ", ") + std::to_string(label);
+  }
+  std::string text = path + ": all " + std::to_string(noise + cloud.withheld) + " points are left out: " +
+                     std::to_string(noise) + " of noise classes (" + classes + ")";
+  if (cloud.withheld > 0) text += ", " + std::to_string(cloud.withheld) + " " + withheld;
+  return InputError(text);
+}
+
 }  // namespace
 
 PointCloud read_points_bytes(const std::string& path, const std::string& bytes, const PointReadOptions& options) {
   PointCloud cloud = read_points_as_stored(path, bytes, options);
-  if (cloud.points.empty() && cloud.withheld > 0)
-    throw InputError(path + ": all " + std::to_string(cloud.withheld) +
-                     " points are flagged withheld (the LAS specification's deleted points)");
+  if (cloud.points.empty() && (cloud.withheld > 0 || !cloud.noise.empty())) throw nothing_kept(path, cloud);
   map_classes(options.class_map, cloud.labels);
   return cloud;
 }
