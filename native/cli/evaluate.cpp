@@ -21,6 +21,7 @@ namespace {
 struct EvaluateArgs {
   std::vector<std::string> files;
   sc::PointReadOptions read;
+  std::string classes = "asprs";
   sc::MetricsOptions metrics;
   bool json = false;
 };
@@ -29,6 +30,7 @@ void add_evaluate_options(CLI::App& app, EvaluateArgs& a) {
   const char* group = "Options";
   app.add_flag("--json", a.json, "print one JSON object (keys: the metric names) instead of a table")->group(group);
   add_point_options(app, a.read, group);
+  add_classes_option(app, a.classes, "the class names of the meshes' materials", group);
   app.add_option("--samples", a.metrics.samples,
                  "samples of the result surface, at most " + std::to_string(sc::MetricsOptions::max_samples) +
                      ", 0: as many as original vertices [0]")
@@ -51,7 +53,8 @@ const char* const kEvaluateUsage =
     "ORIGINAL), wrong points (points whose nearest RESULT face has another label; all, on and off\n"
     "the surface of ORIGINAL, and the floor: ORIGINAL labeled by its points' majority), contour\n"
     "length, and sanity counts. RESULT needs face labels (PLY face property 'label'). A class map\n"
-    "merges the classes of POINTS and RESULT alike.\n";
+    "merges the classes of POINTS and RESULT alike. LAS/LAZ points of noise classes (ASPRS 7 and 18)\n"
+    "or flagged withheld are left out on reading: they are not scored.\n";
 
 }  // namespace
 
@@ -62,11 +65,12 @@ int evaluate_command(const std::vector<std::string>& argv) {
   if (inputs.size() != 3)
     throw UsageError("evaluate needs ORIGINAL, POINTS and RESULT, got " + std::to_string(inputs.size()) + " file(s)");
 
-  const sc::Mesh original = sc::read_mesh(inputs[0]);
+  const sc::ClassTable classes = load_classes(args.classes, args.read);
+  const sc::Mesh original = sc::read_mesh(inputs[0], {classes});
   g_progress.check();
   const sc::PointCloud cloud = read_labeled_points(inputs[1], args.read, !args.json);
   g_progress.check();
-  sc::Mesh result = sc::read_mesh(inputs[2]);
+  sc::Mesh result = sc::read_mesh(inputs[2], {classes});
   g_progress.check();
   if (result.face_labels.empty())
     throw sc::InputError("'" + inputs[2] + "' has no face labels (PLY face property 'label'): is it a structured mesh?");

@@ -27,34 +27,11 @@ struct MeshArgs {
   std::vector<std::string> files;
   std::string output;
   sc::TinOptions tin;
-  std::string exclude = "7,18";
+  std::string exclude;  ///< as given; empty: the class table's noise classes
   sc::PointReadOptions read;
+  std::string classes = "asprs";
   bool quiet = false;
 };
-
-void add_mesh_options(CLI::App& app, MeshArgs& a) {
-  const char* group = "Options";
-  app.add_option("-o, --output", a.output, "the TIN: binary PLY, double coordinates; written only on success")
-      ->option_text("MESH.ply")->group(group);
-  app.add_option("--cell", a.tin.cell, "grid cell size in x/y, in the cloud's units: one vertex per cell [0.5]")
-      ->option_text("SIZE")->check(kFinite)->check(CLI::PositiveNumber)->group(group);
-  app.add_option("--max-edge", a.tin.max_edge_cells,
-                 "drop triangles with a horizontal edge longer than this many cells: the hull's slivers, bridges "
-                 "over gaps [4]")
-      ->option_text("CELLS")->check(CLI::PositiveNumber)->group(group);
-  app.add_option("--exclude", a.exclude, "labels whose points never build the surface, or 'none' [7,18: ASPRS noise]")
-      ->option_text("L1,L2")->group(group);
-  add_point_options(app, a.read, group);
-  app.add_flag("--quiet", a.quiet, "no summary, errors only")->group(group);
-}
-
-const char* const kMeshUsage =
-    "usage: semcollapse mesh POINTS -o MESH.ply [options]\n"
-    "\n"
-    "A mesh for a classified cloud that has none (LiDAR): the first surface of POINTS (PLY, LAS, LAZ),\n"
-    "the highest point of each grid cell in x/y, Delaunay-triangulated in x/y, facing up. The\n"
-    "vertices are input points, coordinates unchanged. Noise (ASPRS 7 and 18) never builds it;\n"
-    "LAS/LAZ points flagged withheld are left out on reading (the LAS specification's deleted points).\n";
 
 /// "7,18" as labels; "none" or "" as none.
 std::vector<int> parse_labels(const std::string& text) {
@@ -77,6 +54,39 @@ std::vector<int> parse_labels(const std::string& text) {
   return labels;
 }
 
+void add_mesh_options(CLI::App& app, MeshArgs& a) {
+  const char* group = "Options";
+  app.add_option("-o, --output", a.output, "the TIN: binary PLY, double coordinates; written only on success")
+      ->option_text("MESH.ply")->group(group);
+  app.add_option("--cell", a.tin.cell, "grid cell size in x/y, in the cloud's units: one vertex per cell [0.5]")
+      ->option_text("SIZE")->check(kFinite)->check(CLI::PositiveNumber)->group(group);
+  app.add_option("--max-edge", a.tin.max_edge_cells,
+                 "drop triangles with a horizontal edge longer than this many cells: the hull's slivers, bridges "
+                 "over gaps [4]")
+      ->option_text("CELLS")->check(CLI::PositiveNumber)->group(group);
+  app.add_option_function<std::string>(
+         "--exclude",
+         [&a](const std::string& text) {
+           a.exclude = text.empty() ? "none" : text;
+           a.tin.excluded_labels = parse_labels(text);
+         },
+         "labels whose points never build the surface, or 'none' [the class table's noise classes, asprs: 7,18, "
+         "which LAS/LAZ points leave out on reading already]")
+      ->option_text("L1,L2")->group(group);
+  add_point_options(app, a.read, group);
+  add_classes_option(app, a.classes, "the mesh's colours", group);
+  app.add_flag("--quiet", a.quiet, "no summary, errors only")->group(group);
+}
+
+const char* const kMeshUsage =
+    "usage: semcollapse mesh POINTS -o MESH.ply [options]\n"
+    "\n"
+    "A mesh for a classified cloud that has none (LiDAR): the first surface of POINTS (PLY, LAS, LAZ),\n"
+    "the highest point of each grid cell in x/y, Delaunay-triangulated in x/y, facing up. The\n"
+    "vertices are input points, coordinates unchanged. Noise (ASPRS 7 and 18) never builds it:\n"
+    "LAS/LAZ points of noise classes, and those flagged withheld (the LAS specification's deleted\n"
+    "points), are left out on reading; a PLY cloud's points of the --exclude labels are skipped.\n";
+
 }  // namespace
 
 int mesh_command(const std::vector<std::string>& argv) {
@@ -84,7 +94,11 @@ int mesh_command(const std::vector<std::string>& argv) {
   if (!parse_command("mesh", kMeshUsage, argv, args, add_mesh_options)) return 0;
   if (args.files.size() != 1) throw UsageError("mesh needs POINTS, got " + std::to_string(args.files.size()) + " file(s)");
   if (args.output.empty()) throw UsageError("mesh needs -o MESH.ply");
-  args.tin.excluded_labels = parse_labels(args.exclude);
+  const sc::ClassTable classes = load_classes(args.classes, args.read);
+  if (args.exclude.empty()) {  // the table's noise, "7,18" for asprs
+    args.tin.excluded_labels = args.read.noise_labels;
+    for (const int label : args.tin.excluded_labels) args.exclude += (args.exclude.empty() ? "" : ",") + std::to_string(label);
+  }
   std::error_code same;
   if (std::filesystem::equivalent(args.output, args.files[0], same))
     throw UsageError("the output '" + args.output + "' is the input '" + args.files[0] + "'");
@@ -96,7 +110,7 @@ int mesh_command(const std::vector<std::string>& argv) {
   g_progress.check();
   const sc::Mesh mesh = sc::mesh_from_points(cloud, args.tin);
   g_progress.check();
-  sc::write_mesh(args.output, mesh, sc::ClassTable::asprs(), true, &g_progress);
+  sc::write_mesh(args.output, mesh, classes, true, &g_progress);
   if (!verbose) return 0;
 
   const std::vector<int>& excluded = args.tin.excluded_labels;

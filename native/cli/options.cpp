@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <type_traits>
@@ -137,8 +138,25 @@ void add_point_options(CLI::App& app, sc::PointReadOptions& read, const std::str
   app.add_option_function<std::string>(
          "--class-map",
          [&read](const std::string& text) { read.class_map = from_command_line([&] { return sc::parse_class_map(text); }); },
-         "classes merged as the points are read, A,B,...=C joined by ';' (ASPRS vegetation: 3,4,5=4)")
+         "classes merged as the points are read, over the class table's merges, A,B,...=C joined by ';' "
+         "(ASPRS vegetation: 3,4,5=4)")
       ->option_text("MAP")->group(group);
+}
+
+void add_classes_option(CLI::App& app, std::string& classes, const std::string& use, const std::string& group) {
+  app.add_option("--classes", classes,
+                 "class table for " + use + ", the noise classes LAS/LAZ points leave out (asprs: 7, 18) and "
+                 "the merges (JSON \"merge\"): asprs, sum, generic or FILE.json [asprs]")
+      ->option_text("asprs|sum|generic|FILE.json")->group(group);
+}
+
+sc::ClassTable load_classes(const std::string& classes, sc::PointReadOptions& read) {
+  const sc::ClassTable table = std::filesystem::path(classes).extension() == ".json"
+                                   ? sc::ClassTable::from_json(classes)
+                                   : from_command_line([&] { return sc::ClassTable::named(classes); });
+  read.noise_labels = table.noise_labels();
+  for (const auto& [label, into] : table.class_map()) read.class_map.emplace(label, into);
+  return table;
 }
 
 }  // namespace semcollapse_cli

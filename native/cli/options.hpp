@@ -65,4 +65,14 @@ void add_param_option(CLI::App& app, const sc::ParamInfo& info, Overrides& overr
 /// --label-property and --class-map, the options every command reading points takes, in `group`.
 void add_point_options(CLI::App& app, sc::PointReadOptions& read, const std::string& group);
 
+/// --classes, in `group`: the class table (asprs, sum, generic or FILE.json) a command names and
+/// colours the classes by, whose noise classes LAS and LAZ points leave out and whose merges the
+/// class map holds; `use` says what the command uses the names and colours for.
+void add_classes_option(CLI::App& app, std::string& classes, const std::string& use, const std::string& group);
+
+/// The table --classes names (a table's name is a usage matter; a JSON file is an input, wrong in
+/// itself: exit 1). `read` takes its noise classes, and its merges of the labels --class-map
+/// leaves unmerged (--class-map's own merges win).
+sc::ClassTable load_classes(const std::string& classes, sc::PointReadOptions& read);
+
 }  // namespace semcollapse_cli

@@ -132,8 +132,7 @@ void add_simplify_options(CLI::App& app, SimplifyArgs& a) {
       ->option_text("OUT.ply|OUT.glb")->group(output);
   app.add_option("--crs", a.crs, "CRS of the coordinates, for a .glb: kept in it, plus OUT.tileset.json (3D Tiles)")
       ->option_text("EPSG:2154")->group(output);
-  app.add_option("--classes", a.classes, "class table for the face colours: asprs, sum, generic or FILE.json [asprs]")
-      ->option_text("asprs|sum|generic|FILE.json")->group(output);
+  add_classes_option(app, a.classes, "the face colours", output);
   const char* input = "Input";
   app.add_option("--mesh-from-points", a.mesh_from_points,
                  "FILE is a classified cloud: simplify its first-surface mesh of cells this size (as semcollapse mesh)")
@@ -203,10 +202,7 @@ int simplify_command(const std::vector<std::string>& argv) {
   if (!params.has_stopping_criterion())
     throw UsageError("simplify needs a stopping criterion: --edges N, --ratio X or --max-cost X");
   from_command_line([&] { params.validate(); });
-  // A table's name is a usage matter; a JSON file is an input, wrong in itself (exit 1).
-  const sc::ClassTable classes = std::filesystem::path(args.classes).extension() == ".json"
-                                     ? sc::ClassTable::from_json(args.classes)
-                                     : from_command_line([&] { return sc::ClassTable::named(args.classes); });
+  const sc::ClassTable classes = load_classes(args.classes, args.read);
   const bool gltf = std::filesystem::path(args.output).extension() == ".glb";
   if (!args.crs.empty() && !gltf) throw UsageError("--crs needs a .glb output");
   sc::GltfOptions georeference;

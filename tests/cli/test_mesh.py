@@ -83,10 +83,14 @@ def test_exclude_none_lets_the_noise_of_a_ply_cloud_in(semcollapse, las_terrain,
     assert run.returncode == 0 and "noise" not in run.stdout, run.stderr  # a PLY cloud keeps every point
     assert re.search(r"^excluded: 0 points \(labels none\)$", run.stdout, re.M), run.stdout
     assert vertices_of(out)[:, 2].max() > 300
-    # A LAS cloud's noise is gone on reading.
+    # A LAS cloud's noise is gone on reading, unless the class table has no noise classes.
     las = las_terrain[0]
     assert semcollapse("mesh", las, "-o", out, "--exclude", "none", "--quiet").returncode == 0
     assert vertices_of(out)[:, 2].max() < 70
+    run = semcollapse("mesh", las, "-o", out, "--classes", "generic")
+    assert run.returncode == 0 and "noise" not in run.stdout, run.stderr
+    assert re.search(r"^excluded: 0 points \(labels none\)$", run.stdout, re.M), run.stdout
+    assert vertices_of(out)[:, 2].max() > 300
 
 
 def test_mesh_of_a_ply_cloud(semcollapse, tmp_path):
