@@ -16,7 +16,9 @@ peak memory of the simplification.
 
 The cases:
 - IGN LiDAR HD tiles: the cloud alone; its first-surface TIN (`semcollapse mesh --cell 0.5`) is
-  the original, simplified with the tile's points to a tenth of its faces;
+  the original, simplified with the tile's points to a tenth of its faces; read, run and scored
+  with IGN's class table (`examples/classes/ign_lidar_hd.json`: its artefacts, 65, are noise, left
+  out as ASPRS 7 and 18 are);
 - CGAL's b9: the OFF mesh with the training file's points (shifted into the mesh's frame; its
   unlabeled points, -1, the unknown label, shape the mesh but neither vote nor are scored), at a tenth;
 - the SUM crop: from its labeled mesh alone (a cloud sampled on the faces by the run), and with a
@@ -67,15 +69,19 @@ class Case:
     name: str
     prepare: object  # (sc, cli, data, work) -> Inputs
     ratio: float
-    flags: list = field(default_factory=list)
+    flags: list = field(default_factory=list)    # options of the run
+    scoring: list = field(default_factory=list)  # options of its scoring
     merged: str | None = None  # a class map the case is also scored with
+
+
+IGN_CLASSES = ["--classes", ROOT / "examples" / "classes" / "ign_lidar_hd.json"]  # its artefacts, 65, are noise
 
 
 def ign_tile(file):
     def prepare(sc, cli, data, work):
         tin = work / f"{Path(file).stem}_tin.ply"
         if not tin.is_file():
-            run_measured([cli, "mesh", data / file, "-o", tin, "--cell", "0.5", "--quiet"])
+            run_measured([cli, "mesh", data / file, "-o", tin, "--cell", "0.5", "--quiet", *IGN_CLASSES])
         return Inputs(tin, data / file, data / file)
     return prepare
 
@@ -120,10 +126,10 @@ def bag(sc, cli, data, work):
 
 
 VEGETATION = "3,4,5=4"  # ASPRS low, medium and high vegetation: one class a surface can show
-CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1, merged=VEGETATION),
-         Case("ign_building_50m", ign_tile("ign_building_50m.laz"), 0.1, merged=VEGETATION),
-         Case("ign_water_50m", ign_tile("ign_water_50m.laz"), 0.1, merged=VEGETATION),
-         Case("ign_stbarth_100m", ign_tile("ign_stbarth_100m.laz"), 0.1, merged=VEGETATION),
+CASES = [Case("ign_myria3d_100x62m", ign_tile("ign_myria3d_100x62m.las"), 0.1, IGN_CLASSES, IGN_CLASSES, VEGETATION),
+         Case("ign_building_50m", ign_tile("ign_building_50m.laz"), 0.1, IGN_CLASSES, IGN_CLASSES, VEGETATION),
+         Case("ign_water_50m", ign_tile("ign_water_50m.laz"), 0.1, IGN_CLASSES, IGN_CLASSES, VEGETATION),
+         Case("ign_stbarth_100m", ign_tile("ign_stbarth_100m.laz"), 0.1, IGN_CLASSES, IGN_CLASSES, VEGETATION),
          Case("cgal_b9", b9, 0.1),
          Case("sum_alone_quarter", sum_alone, 0.25), Case("sum_alone_tenth", sum_alone, 0.1),
          Case("sum_cloud_quarter", sum_with_cloud, 0.25), Case("sum_cloud_tenth", sum_with_cloud, 0.1),
@@ -155,8 +161,10 @@ def measure(args, sc, cli, case, method):
                    points=len(sc.read_points(inputs.scored).points), repaired=repaired[1] if repaired else "-",
                    band=f"{band[1]} beyond {float(band[2]):.2f}" if band else "-", cpu=cpu, peak=peak)
         record.write_text(json.dumps(run, indent=1))
-    return dict(run, scores=evaluate(cli, inputs.original, inputs.scored, out),
-                merged=evaluate(cli, inputs.original, inputs.scored, out, class_map=case.merged) if case.merged else None)
+    scores = evaluate(cli, inputs.original, inputs.scored, out, *case.scoring)
+    merged = evaluate(cli, inputs.original, inputs.scored, out, *case.scoring, "--class-map", case.merged) \
+        if case.merged else None
+    return dict(run, scores=scores, merged=merged)
 
 
 def labels(m):
@@ -200,7 +208,7 @@ def main():
 
     args.work.mkdir(parents=True, exist_ok=True)
     chosen = args.cases.split(",")
-    table = Table("case", "input faces / scored points", "repaired", "method", "points left out (band)", "faces",
+    table = Table("case", "input faces / cloud points", "repaired", "method", "points left out (band)", "faces",
                   "wrong % (on / off the surface)", "floor % (on)", "excess over floor, pp (on)",
                   "merged: wrong % (on / off)", "merged: floor % (on)", "merged: excess, pp (on)",
                   "mean dist (vs geometry-only)", "max dist", "non-manifold / border edges",

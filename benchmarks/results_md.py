@@ -43,14 +43,9 @@ def run_measured(command, stdout_path=None):
         return wall, usage.ru_utime + usage.ru_stime, int(peak.read().split()[-1]) / 1024
 
 
-def evaluate(cli, mesh, points, result, label_property=None, class_map=None):
-    """`semcollapse evaluate --json`: the paper's metrics of `result` against the input and its points
-    (with `class_map`: both scored on the merged classes)."""
-    command = [cli, "evaluate", mesh, points, result, "--json"]
-    if label_property:
-        command += ["--label-property", label_property]
-    if class_map:
-        command += ["--class-map", class_map]
+def evaluate(cli, mesh, points, result, *options):
+    """`semcollapse evaluate --json [options]`: the paper's metrics of `result` against the input and its points."""
+    command = [cli, "evaluate", mesh, points, result, "--json", *options]
     return json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout)
 
 

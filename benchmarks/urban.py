@@ -65,7 +65,7 @@ def measure(args, cli, size, sampling, flips, method):
         wall, cpu, peak = run_measured([cli, "simplify", mesh, points, "-o", out, "--edges", str(edges), "--quiet",
                                         "--no-metrics", "--threads", str(args.threads)] + METHODS[method])
         given = evaluate(cli, mesh, points, out)
-        clean = evaluate(cli, mesh, points, out, "true_label") if flips > 0 else given
+        clean = evaluate(cli, mesh, points, out, "--label-property", "true_label") if flips > 0 else given
     figures = dict(size=size, sampling=sampling, flips=flips, method=method, edges=given["edges"],
                    faces=given["faces"], wrong_given=given["wrong_point_percent"],
                    wrong_clean=clean["wrong_point_percent"], unknown=100 * given["unknown_faces"] / given["faces"],

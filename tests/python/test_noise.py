@@ -2,6 +2,7 @@
 those a class table marks) are left out on reading and counted; a PLY cloud keeps every label."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -92,3 +93,11 @@ def test_bad_roles_are_errors_naming_the_file_and_entry(tmp_path, entry, message
     path = table_file(tmp_path / "bad.json", [entry])
     with pytest.raises(ValueError, match=f"bad.json: {message}"):
         sc.ClassTable.from_json(path)
+
+
+def test_the_bundled_ign_table_is_asprs_with_ign_s_classes():
+    table = sc.ClassTable.from_json(Path(__file__).parents[2] / "examples" / "classes" / "ign_lidar_hd.json")
+    assert table.noise_labels() == (7, 18, 65)
+    asprs = sc.ClassTable.named("asprs")
+    assert all(table.lookup(i) == asprs.lookup(i) for i in range(19))
+    assert table.lookup(65)[0] == "artefact (noise)" and table.class_map() == {}
