@@ -68,7 +68,7 @@ int evaluate_command(const std::vector<std::string>& argv) {
   const sc::ClassTable classes = load_classes(args.classes, args.read);
   const sc::Mesh original = sc::read_mesh(inputs[0], {classes});
   g_progress.check();
-  const sc::PointCloud cloud = read_labeled_points(inputs[1], args.read, !args.json);
+  const sc::PointCloud cloud = read_labeled_points(inputs[1], args.read, !args.json, args.metrics.unknown_label);
   g_progress.check();
   sc::Mesh result = sc::read_mesh(inputs[2], {classes});
   g_progress.check();

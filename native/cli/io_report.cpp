@@ -2,6 +2,7 @@
 
 #include "io_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -61,12 +62,18 @@ void print_metrics(const sc::Metrics& m, bool json) {
     std::cout << "  " << std::left << std::setw(34) << info.title << metric_text(m, info, false) << "\n";
 }
 
-sc::PointCloud read_labeled_points(const std::string& path, const sc::PointReadOptions& options, bool verbose) {
+sc::PointCloud read_labeled_points(const std::string& path, const sc::PointReadOptions& options, bool verbose,
+                                   int unknown_label) {
   sc::PointCloud cloud = sc::read_points(path, options);
   if (verbose) {
-    const std::set<int> classes(cloud.labels.begin(), cloud.labels.end());
+    std::set<int> classes(cloud.labels.begin(), cloud.labels.end());
+    const auto unlabeled = std::count(cloud.labels.begin(), cloud.labels.end(), unknown_label);
+    classes.erase(unknown_label);
     std::cout << "points: " << cloud.points.size() << ", labels from property '" << cloud.label_property << "' ("
               << classes.size() << " classes)";
+    if (unlabeled > 0)
+      std::cout << "; " << unlabeled << " unlabeled (label " << unknown_label << "): they shape the mesh, "
+                << "neither vote nor are scored";
     if (!cloud.instance_property.empty()) std::cout << ", instances from '" << cloud.instance_property << "'";
     if (cloud.withheld > 0) std::cout << "; " << cloud.withheld << " flagged withheld, left out";
     if (!cloud.noise.empty()) std::cout << "; " << noise_text(cloud.noise) << ", left out";

@@ -12,8 +12,10 @@ namespace semcollapse_cli {
 
 namespace sc = semcollapse;
 
-/// The points of `path`; when `verbose`, one line on stdout: their count, labels and instances.
-sc::PointCloud read_labeled_points(const std::string& path, const sc::PointReadOptions& options, bool verbose);
+/// The points of `path`; when `verbose`, one line on stdout: their count, labels (those of
+/// `unknown_label`: unlabeled) and instances.
+sc::PointCloud read_labeled_points(const std::string& path, const sc::PointReadOptions& options, bool verbose,
+                                   int unknown_label = -1);
 
 /// A table, or one JSON object whose keys are the metric names (metrics.def order).
 void print_metrics(const sc::Metrics& m, bool json);

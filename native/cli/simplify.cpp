@@ -72,16 +72,16 @@ sc::Mesh read_labeled_mesh(const std::string& path, Inputs& in, const sc::ClassM
   return mesh;
 }
 
-Inputs read_inputs(const SimplifyArgs& args, const sc::ClassTable& classes, bool verbose) {
+Inputs read_inputs(const SimplifyArgs& args, const sc::ClassTable& classes, int unknown_label, bool verbose) {
   const std::vector<std::string>& files = args.files;
   Inputs in;
   in.classes = classes;
   if (files.size() == 2) {
     in.mesh = read_labeled_mesh(files[0], in, args.read.class_map, verbose);
     g_progress.check();
-    in.cloud = read_labeled_points(files[1], args.read, verbose);
+    in.cloud = read_labeled_points(files[1], args.read, verbose, unknown_label);
   } else if (args.mesh_from_points > 0) {
-    in.cloud = read_labeled_points(files[0], args.read, verbose);
+    in.cloud = read_labeled_points(files[0], args.read, verbose, unknown_label);
     sc::TinOptions tin;
     tin.cell = args.mesh_from_points;
     in.mesh = sc::mesh_from_points(in.cloud, tin);
@@ -212,7 +212,7 @@ int simplify_command(const std::vector<std::string>& argv) {
   if (!args.crs.empty()) check_output(sc::tileset_path(args.output), inputs);
 
   const bool verbose = !args.quiet;
-  const Inputs in = read_inputs(args, classes, verbose);
+  const Inputs in = read_inputs(args, classes, params.unknown_label, verbose);
   const sc::Mesh& mesh = in.mesh;
   const sc::PointCloud& cloud = in.cloud;
 

@@ -217,16 +217,23 @@ TEST(Hardening, UnlabeledPointsShapeTheMeshButAreNotScored) {
   const PointCloud unlabeled = test::sample_cloud(3000, 10, test::bumps, [](double, double) { return -1; }, 11);
   mixed.points.insert(mixed.points.end(), unlabeled.points.begin(), unlabeled.points.end());
   mixed.labels.insert(mixed.labels.end(), unlabeled.labels.begin(), unlabeled.labels.end());
-  const Result with = simplify(s.mesh, mixed, quick());
-  const Result without = simplify(s.mesh, s.cloud, quick());
+  Params lidar = preset("lidar");  // no label planes: quick, and C_s alone steers the labels
+  lidar.target_edges = 60;
+  lidar.threads = 1;
+  const Result with = simplify(s.mesh, mixed, lidar);
+  const Result without = simplify(s.mesh, s.cloud, lidar);
   EXPECT_NE(with.mesh.vertices, without.mesh.vertices);  // they weigh in C_g
+  // ... and in no C_s: counted as mislabeled before a collapse and not after, they made every
+  // collapse look as if it mended labels (b9: 3.7 times geometry-only's mean distance).
+  EXPECT_LT(evaluate(s.mesh, s.cloud, with.mesh).mean_distance,
+            1.3 * evaluate(s.mesh, s.cloud, without.mesh).mean_distance);
   for (int label : with.mesh.face_labels) EXPECT_TRUE(label == 1 || label == 2) << label;  // no vote
   const Metrics scored = evaluate(s.mesh, mixed, with.mesh), labeled_only = evaluate(s.mesh, s.cloud, with.mesh);
   EXPECT_EQ(scored.wrong_point_percent, labeled_only.wrong_point_percent);
   EXPECT_EQ(scored.on_surface_wrong_point_percent, labeled_only.on_surface_wrong_point_percent);
   EXPECT_EQ(scored.off_surface_points, labeled_only.off_surface_points);
   // Another unknown label makes -1 a label like any other, which faces may then carry.
-  Params other = quick();
+  Params other = lidar;
   other.unknown_label = -9;
   const Result voted = simplify(s.mesh, mixed, other);
   EXPECT_NE(std::count(voted.mesh.face_labels.begin(), voted.mesh.face_labels.end(), -1), 0);

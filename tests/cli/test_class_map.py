@@ -1,4 +1,5 @@
-"""--class-map: classes merged as the points (and a labeled mesh's faces) are read."""
+"""Labels as the command line reads them: --class-map merges classes (of the points and of a labeled
+mesh's faces); points of the unknown label are unlabeled."""
 
 import json
 
@@ -36,6 +37,23 @@ def test_merged_classes_are_the_outputs_classes(semcollapse, three_classes, tmp_
     # The map merges the result's classes too: the unmerged run scores as well as the merged one.
     plain_mapped = semcollapse("evaluate", mesh, points, plain, "--class-map", "3,4,5=4", "--json")
     assert json.loads(plain_mapped.stdout)["wrong_point_percent"] < 2, plain_mapped.stderr
+
+
+def test_unlabeled_points_are_counted_in_the_summary_and_not_scored(semcollapse, three_classes, tmp_path):
+    mesh, points = three_classes
+    cloud = read_ply(points)["vertex"]
+    labels = np.where(np.arange(len(cloud)) % 3 == 0, -1, cloud["label"])  # a third unlabeled
+    xyz = np.column_stack([cloud["x"], cloud["y"], cloud["z"]])
+    partly = write_ply(tmp_path / "partly.ply", xyz, vertex_properties={"label": labels})
+    labeled = write_ply(tmp_path / "labeled.ply", xyz[labels >= 0], vertex_properties={"label": labels[labels >= 0]})
+    out = tmp_path / "out.ply"
+    run = semcollapse("simplify", mesh, partly, "-o", out, "--ratio", 0.3)
+    assert run.returncode == 0, run.stderr
+    assert "1000 unlabeled (label -1)" in run.stdout
+    assert -1 not in set(np.unique(read_ply(out)["face"]["label"]))
+    scored = [json.loads(semcollapse("evaluate", mesh, p, out, "--json").stdout)["wrong_point_percent"]
+              for p in (partly, labeled)]
+    assert scored[0] == scored[1]  # the unlabeled points are not scored
 
 
 @pytest.mark.parametrize("text, fragment", [("3,4", "has no '='"), ("3,x=4", "'x' is not a label"),

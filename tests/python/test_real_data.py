@@ -152,6 +152,11 @@ def test_b9_unlabeled_training_points_shape_the_mesh_but_are_not_scored(real):
     scores = [sc.evaluate(mesh.vertices, mesh.faces, p, l, run.vertices, run.faces, run.face_labels)
               for p, l in [(points, cloud.labels), (points[~unlabeled], cloud.labels[~unlabeled])]]
     assert scores[0].wrong_point_percent == scores[1].wrong_point_percent < 1
+    geometry_only = sc.simplify(mesh.vertices, mesh.faces, points, cloud.labels, target_ratio=0.1,
+                                params=sc.Params.preset("without_point_cloud"))
+    distance = sc.evaluate(mesh.vertices, mesh.faces, points, cloud.labels, geometry_only.vertices,
+                           geometry_only.faces, geometry_only.face_labels).mean_distance
+    assert scores[0].mean_distance < 1.2 * distance  # 1.03x measured; 2.8x when they weighed in C_s
 
 
 # ------------------------------------------------------------------ 3DBAG: a defective city model

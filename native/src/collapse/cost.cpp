@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/unlabeled.hpp"
 #include "mesh/geometry.hpp"
 
 namespace semcollapse {
@@ -76,9 +77,9 @@ double CollapseCost::feet_sq_distance(const Vec3& x, const Star& star, const Sta
 StarState CollapseCost::current(const Star& star, const StarPoints& points) const {
   StarState state;
   state.sq_distance = points.weight * (labeled_->measures_feet() ? feet_sq_distance(star, points) : points.sq_distance);
-  int wrong = 0;  // as LabeledFaces::mislabeled counts them, on the costed points
+  int wrong = 0;  // as LabelRule::mislabeled counts them, on the costed points
   for (std::size_t k = 0; k < points.ids.size(); ++k)
-    wrong += points.values[k] != labeled_->label(star.faces[points.faces[k]]);
+    wrong += points.values[k] != kUnlabeled && points.values[k] != labeled_->label(star.faces[points.faces[k]]);
   state.mislabeled = points.weight * wrong;
   for (OpenMesh::FaceHandle f : star.faces) {
     const int label = labeled_->label(f);
