@@ -7,6 +7,7 @@ import os
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from cli_support import REPO, grid_mesh, grid_points, write_ply
@@ -36,3 +37,15 @@ def small_inputs(tmp_path):
     points, labels = grid_points()
     return (write_ply(tmp_path / "mesh.ply", vertices, faces),
             write_ply(tmp_path / "points.ply", points, vertex_properties={"label": labels}))
+
+
+@pytest.fixture
+def three_classes(tmp_path):
+    """A 10 m grid and points labeled 3, 4 and 5 (ASPRS low, medium, high vegetation) in thirds, 6 beyond."""
+    vertices, faces = grid_mesh()
+    rng = np.random.default_rng(5)
+    points = np.column_stack([rng.uniform(0, 10, (3000, 2)), np.zeros(3000)])
+    labels = np.select([points[:, 0] < 2, points[:, 0] < 4, points[:, 0] < 6], [3, 4, 5], 6)
+    return (write_ply(tmp_path / "mesh.ply", vertices, faces),
+            write_ply(tmp_path / "points.ply", points, vertex_properties={"label": labels}))
+

@@ -6,18 +6,7 @@ import json
 import numpy as np
 import pytest
 
-from cli_support import assert_error, grid_mesh, read_ply, write_ply
-
-
-@pytest.fixture
-def three_classes(tmp_path):
-    """A 10 m grid and points labeled 3, 4 and 5 (ASPRS low, medium, high vegetation) in thirds, 6 beyond."""
-    vertices, faces = grid_mesh()
-    rng = np.random.default_rng(5)
-    points = np.column_stack([rng.uniform(0, 10, (3000, 2)), np.zeros(3000)])
-    labels = np.select([points[:, 0] < 2, points[:, 0] < 4, points[:, 0] < 6], [3, 4, 5], 6)
-    return (write_ply(tmp_path / "mesh.ply", vertices, faces),
-            write_ply(tmp_path / "points.ply", points, vertex_properties={"label": labels}))
+from cli_support import assert_error, read_ply, write_ply
 
 
 def test_merged_classes_are_the_outputs_classes(semcollapse, three_classes, tmp_path):

@@ -63,7 +63,7 @@ def test_a_table_without_noise_keeps_the_noise(semcollapse, noisy):
     assert "points: 3300, labels from property 'classification' (4 classes)" in run.stdout, run.stdout
 
 
-# The ASPRS rows of the classes the vegetation scene uses, and its noise.
+# The ASPRS rows of the classes the three_classes scene uses, and its noise.
 ASPRS_ROWS = [(3, "low vegetation", [170, 230, 120]), (4, "medium vegetation", [80, 190, 60]),
               (5, "high vegetation", [20, 120, 30]), (6, "building", [220, 60, 50]),
               (7, "low point (noise)", [255, 0, 255]), (18, "high noise", [255, 100, 180])]
@@ -76,19 +76,8 @@ def asprs_table(path, merges):
     return path
 
 
-@pytest.fixture
-def vegetation(tmp_path):
-    """A 10 m grid and points labeled 3, 4 and 5 (ASPRS low, medium, high vegetation) in thirds, 6 beyond."""
-    vertices, faces = grid_mesh()
-    rng = np.random.default_rng(5)
-    points = np.column_stack([rng.uniform(0, 10, (3000, 2)), np.zeros(3000)])
-    labels = np.select([points[:, 0] < 2, points[:, 0] < 4, points[:, 0] < 6], [3, 4, 5], 6)
-    return (write_ply(tmp_path / "mesh.ply", vertices, faces),
-            write_ply(tmp_path / "points.ply", points, vertex_properties={"label": labels}))
-
-
-def test_a_table_merge_is_a_class_map(semcollapse, vegetation, tmp_path):
-    mesh, points = vegetation
+def test_a_table_merge_is_a_class_map(semcollapse, three_classes, tmp_path):
+    mesh, points = three_classes
     table = asprs_table(tmp_path / "merged.json", {3: 4, 5: 4})
     by_table, by_map = tmp_path / "table.ply", tmp_path / "map.ply"
     common = ["--ratio", 0.3, "--quiet"]
@@ -108,8 +97,8 @@ def test_a_table_merge_is_a_class_map(semcollapse, vegetation, tmp_path):
 
 
 @pytest.mark.parametrize("command", ["simplify", "evaluate", "mesh"])
-def test_bad_roles_are_errors_naming_the_file(semcollapse, vegetation, tmp_path, command):
-    mesh, points = vegetation
+def test_bad_roles_are_errors_naming_the_file(semcollapse, three_classes, tmp_path, command):
+    mesh, points = three_classes
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps([{"id": 3, "name": "low", "color": [1, 2, 3], "noise": "yes"}]))
     args = {"simplify": [mesh, points, "-o", tmp_path / "out.ply", "--ratio", 0.3],
@@ -119,8 +108,8 @@ def test_bad_roles_are_errors_naming_the_file(semcollapse, vegetation, tmp_path,
     assert_error(semcollapse(command, *args, "--classes", "asprs2"), 2, "unknown class table 'asprs2'")
 
 
-def test_a_las_file_of_noise_alone_is_an_error(semcollapse, vegetation, tmp_path):
-    mesh, _ = vegetation
+def test_a_las_file_of_noise_alone_is_an_error(semcollapse, three_classes, tmp_path):
+    mesh, _ = three_classes
     points, _ = grid_points(count=50)
     noise = tmp_path / "noise.las"
     noise.write_bytes(las_bytes(points, np.full(50, 18)))
