@@ -6,7 +6,9 @@ from __future__ import annotations
 import errno
 import os
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Union
+from typing import Any, Iterable, Mapping, Union
+
+import numpy as np
 
 from . import _arrays, _core
 from ._arrays import FloatArray, IntArray, ShareArray
@@ -107,8 +109,17 @@ def read_mesh(path: PathLike, classes: ClassTable | None = None) -> Mesh:
     return Mesh(**mesh)
 
 
+def _class_map_text(merges: Mapping[int, int]) -> str:
+    """{label: class} as the text parse_class_map reads ("3=4;5=4"); ValueError for a non-integer."""
+    def label(value: Any) -> int:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise ValueError(f"class_map: {value!r} is not an integer label")
+        return int(value)
+    return ";".join(f"{label(key)}={label(into)}" for key, into in merges.items())
+
+
 def read_points(path: PathLike, label_property: str | None = None,
-                instance_property: str | None = None, class_map: str | None = None,
+                instance_property: str | None = None, class_map: str | Mapping[int, int] | None = None,
                 noise_labels: Iterable[int] | None = None) -> PointCloud:
     """Reads a labeled point cloud from PLY, LAS 1.0-1.4 or LAZ (COPC too), recognised by content.
 
@@ -121,10 +132,13 @@ def read_points(path: PathLike, label_property: str | None = None,
     label_property / instance_property name the properties to use; None picks a
     common name (instances are then optional). class_map merges classes as the labels
     are read, after the noise is left out: "A,B,...=C", several joined by ';' ("3,4,5=4":
-    ASPRS low, medium and high vegetation as one). FileNotFoundError for a missing file,
+    ASPRS low, medium and high vegetation as one), or {label: class} as ClassTable.class_map()
+    gives it. FileNotFoundError for a missing file,
     ValueError for a bad one (a LAS file that leaves no point too).
     """
     noise = ClassTable.asprs().noise_labels() if noise_labels is None else _arrays.labels("noise_labels", noise_labels)
+    if isinstance(class_map, Mapping):
+        class_map = _class_map_text(class_map)
     cloud = _core.read_points(_existing(path), label_property or "", instance_property or "", class_map or "",
                               list(noise))
     cloud["instance_property"] = cloud["instance_property"] or None

@@ -218,3 +218,7 @@ def test_read_points_merges_classes_with_a_class_map(tmp_path):
     assert sc.read_points(path).labels.tolist() == [3, 4, 5, 6]
     with pytest.raises(ValueError, match="class map"):
         sc.read_points(path, class_map="3=")
+    # A class table's merges, as ClassTable.class_map() gives them.
+    assert sc.read_points(path, class_map={3: 4, np.int32(5): 4}).labels.tolist() == [4, 4, 4, 6]
+    with pytest.raises(ValueError, match="4.0 is not an integer label"):
+        sc.read_points(path, class_map={3: 4.0})
