@@ -27,7 +27,7 @@ struct MeshArgs {
   std::vector<std::string> files;
   std::string output;
   sc::TinOptions tin;
-  std::string exclude;  ///< as given; empty: the class table's noise classes
+  bool exclude_given = false;  ///< else tin.excluded_labels become the class table's noise classes
   sc::PointReadOptions read;
   std::string classes = "asprs";
   bool quiet = false;
@@ -67,7 +67,7 @@ void add_mesh_options(CLI::App& app, MeshArgs& a) {
   app.add_option_function<std::string>(
          "--exclude",
          [&a](const std::string& text) {
-           a.exclude = text.empty() ? "none" : text;
+           a.exclude_given = true;
            a.tin.excluded_labels = parse_labels(text);
          },
          "labels whose points never build the surface, or 'none' [the class table's noise classes, asprs: 7,18, "
@@ -95,10 +95,7 @@ int mesh_command(const std::vector<std::string>& argv) {
   if (args.files.size() != 1) throw UsageError("mesh needs POINTS, got " + std::to_string(args.files.size()) + " file(s)");
   if (args.output.empty()) throw UsageError("mesh needs -o MESH.ply");
   const sc::ClassTable classes = load_classes(args.classes, args.read);
-  if (args.exclude.empty()) {  // the table's noise, "7,18" for asprs
-    args.tin.excluded_labels = args.read.noise_labels;
-    for (const int label : args.tin.excluded_labels) args.exclude += (args.exclude.empty() ? "" : ",") + std::to_string(label);
-  }
+  if (!args.exclude_given) args.tin.excluded_labels = args.read.noise_labels;  // 7,18 for asprs
   std::error_code same;
   if (std::filesystem::equivalent(args.output, args.files[0], same))
     throw UsageError("the output '" + args.output + "' is the input '" + args.files[0] + "'");
@@ -117,10 +114,12 @@ int mesh_command(const std::vector<std::string>& argv) {
   const auto noise = std::count_if(cloud.labels.begin(), cloud.labels.end(), [&](int label) {
     return std::find(excluded.begin(), excluded.end(), label) != excluded.end();
   });
+  std::string labels;
+  for (const int label : excluded) labels += (labels.empty() ? "" : ",") + std::to_string(label);
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   char time[32];
   std::snprintf(time, sizeof time, "%.2f", seconds.count());
-  std::cout << "excluded: " << noise << " points (labels " << (args.exclude.empty() ? "none" : args.exclude) << ")\n"
+  std::cout << "excluded: " << noise << " points (labels " << (labels.empty() ? "none" : labels) << ")\n"
             << "output:   " << mesh.vertices.size() << " vertices, " << mesh.faces.size() << " faces -> " << args.output
             << "\n"
             << "time (s): " << time << "\n";

@@ -243,13 +243,11 @@ def _map_las(path: str, noise_labels: tuple[int, ...]) -> MappedPoints:
         raise _fail(path, "invalid LAS scale or offset")
     class_at = 15 if fmt <= 5 else 16
     # The withheld flag: bit 7 of the classification byte (formats 0-5), bit 2 of the flags byte
-    # before the class (6-10); byte 15 either way.
+    # before the class (6-10); byte 15 either way ("f", the class's own byte "c" in formats 0-5).
     dtype = np.dtype({"names": ["x", "y", "z", "f", "c"], "formats": ["<i4", "<i4", "<i4", "u1", "u1"],
-                      "offsets": [0, 4, 8, 15, class_at], "itemsize": record}) if fmt > 5 else \
-        np.dtype({"names": ["x", "y", "z", "c"], "formats": ["<i4", "<i4", "<i4", "u1"],
-                  "offsets": [0, 4, 8, class_at], "itemsize": record})
+                      "offsets": [0, 4, 8, 15, class_at], "itemsize": record})
     records = np.memmap(path, dtype, "r", data, (count,))
     return MappedPoints(count=count, _labels=records["c"], _instances=None, _x=records["x"], _y=records["y"],
                         _z=records["z"], _scale=scale, _offset=offset, _label_mask=0x1F if fmt <= 5 else 0xFF,
-                        _flags=records["f" if fmt > 5 else "c"], _withheld_bit=0x80 if fmt <= 5 else 0x04,
+                        _flags=records["f"], _withheld_bit=0x80 if fmt <= 5 else 0x04,
                         _noise=tuple(noise_labels))

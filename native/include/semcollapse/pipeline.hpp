@@ -59,7 +59,8 @@ struct LabelingOptions {
 
 /// The label of each face of `mesh` from the cloud's labels as simplify() labels its result
 /// (section 7): every point to its nearest face, then the majority and occupancy rule with
-/// the neighbour fill; points of the unknown label are unlabeled (LabelingOptions::unlabeled_points). Works around a local origin, so national-grid coordinates stay exact.
+/// the neighbour fill; points of the unknown label are unlabeled (LabelingOptions::unlabeled_points).
+/// Works around a local origin, so national-grid coordinates stay exact.
 std::vector<int> label_faces(const Mesh& mesh, const PointCloud& cloud, const LabelingOptions& options);
 
 /// Throws InputError unless at least half the points lie within the bounding box of the mesh's faces

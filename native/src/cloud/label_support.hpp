@@ -15,8 +15,8 @@ namespace semcollapse {
 /// its neighbours share takes the value most of its neighbours carry (ties: the
 /// smallest; it keeps its own where that ties for the most), decided from the values
 /// as given (the point order does not matter).
-/// kUnlabeled points keep it and never vote. min_support 0 keeps every value (the paper). Returns the values and, through
-/// `changed`, how many differ from the given ones.
+/// kUnlabeled points keep it and never vote. min_support 0 keeps every value (the paper).
+/// Returns the values and, through `changed`, how many differ from the given ones.
 std::vector<int> supported_values(const Neighbourhoods& neighbourhoods, const std::vector<int>& values,
                                   int min_support, std::size_t* changed = nullptr);
 
